@@ -1,0 +1,76 @@
+# Build, test and run the wheelchair stack. The first two targets a new user needs:
+# `make demo` and `make test` (both install what they need first).
+SHELL := /bin/bash
+# Debian's python3 has catkin_pkg and the ROS python packages; a pyenv one may not.
+export PATH := /usr/bin:/bin:$(PATH)
+export PYTHONNOUSERSITE := 1
+
+BUILD := $(CURDIR)/build
+JOBS ?= 2
+SETUP_STAMP := $(BUILD)/.setup-done
+DEVEL := source $(BUILD)/devel/setup.bash
+
+# The one list of system packages (Debian bookworm).
+APT_PACKAGES := \
+  build-essential cmake pkg-config git \
+  catkin python3-catkin-pkg python3-empy python3-rospkg python3-nose python3-pytest \
+  python3-yaml python3-numpy python3-matplotlib \
+  ros-base-dev libroscpp-dev rosbash python3-roslaunch python3-rostest python3-rosunit \
+  python3-rosbag python3-rosmsg python3-rosgraph python3-tf2-ros tf2-tools \
+  libnodelet-dev libnodeletlib-dev libnodeletlib-tools pluginlib-dev \
+  libtf2-ros-dev libtf2-dev libtf2-geometry-msgs-dev librostest-dev \
+  librosbag-dev librosbag-storage-dev \
+  libsensor-msgs-dev libnav-msgs-dev libgeometry-msgs-dev libstd-msgs-dev \
+  libros-rosgraph-msgs-dev libvisualization-msgs-dev libactionlib-dev \
+  libactionlib-msgs-dev libmove-base-msgs-dev libmap-msgs-dev \
+  liburdfdom-dev liburdfdom-headers-dev liburdfdom-tools libeigen3-dev libyaml-cpp-dev \
+  libgtest-dev googletest libsqlite3-dev zlib1g-dev \
+  libceres-dev liboctomap-dev octomap-tools libompl-dev libmrpt-dev liblcm-dev liblcm-bin \
+  python3-can python3-serial rviz xvfb
+
+.PHONY: all setup build test demo bench clean
+
+all: build
+
+# Installs every system dependency; idempotent (apt-get only runs for missing packages).
+setup:
+	@missing=$$(dpkg-query -W -f='$${Package} $${Status}\n' $(APT_PACKAGES) 2>/dev/null \
+	    | awk '$$4 != "installed" {print $$1}'; \
+	  for p in $(APT_PACKAGES); do dpkg-query -W -f='$${Status}' $$p >/dev/null 2>&1 || echo $$p; done); \
+	missing=$$(echo $$missing | tr ' ' '\n' | sort -u | tr '\n' ' '); \
+	if [ -n "$${missing// /}" ]; then \
+	  echo "make setup: installing $$missing"; \
+	  SUDO=$$([ "$$(id -u)" = 0 ] || echo sudo); \
+	  $$SUDO apt-get update && \
+	  DEBIAN_FRONTEND=noninteractive $$SUDO apt-get install -y --no-install-recommends $$missing; \
+	else echo "make setup: all system packages present"; fi
+
+build:
+	@mkdir -p $(BUILD)
+	cd $(BUILD) && cmake $(CURDIR) -DCMAKE_BUILD_TYPE=Release \
+	  -DPYTHON_EXECUTABLE=/usr/bin/python3 -DCATKIN_DEVEL_PREFIX=$(BUILD)/devel \
+	  -DCATKIN_ENABLE_TESTING=ON > $(BUILD)/cmake.log || { cat $(BUILD)/cmake.log; exit 1; }
+	$(MAKE) -C $(BUILD) -j$(JOBS) --no-print-directory
+
+# setup + build + every gtest, rostest and Python test; fails on any failure.
+test: setup build
+	@rm -rf $(BUILD)/test_results
+	@$(DEVEL) && $(MAKE) -C $(BUILD) -j$(JOBS) --no-print-directory tests > $(BUILD)/tests-build.log 2>&1 \
+	  || { tail -50 $(BUILD)/tests-build.log; exit 1; }
+	@$(DEVEL) && $(MAKE) -C $(BUILD) -j1 -k --no-print-directory run_tests 2>&1 | tee $(BUILD)/run_tests.log | \
+	  grep -E "^\[ *(RUN|  FAILED|  PASSED) |FAILURE|ERROR|failures|Ran [0-9]+ test" || true
+	@$(DEVEL) && catkin_test_results --verbose $(BUILD)/test_results | tail -40; \
+	  $(DEVEL) && catkin_test_results $(BUILD)/test_results
+
+# The main job: a simulated circuit with the default sensor; writes picture and figures.
+demo: setup build
+	@$(DEVEL) && rosrun wheelchair_sim run_circuit --world small_room --circuit back_and_forth \
+	  --seed 1 --out $(BUILD)/demo --plot
+	@echo "demo output in $(BUILD)/demo"
+
+# Benchmarks: prints their JSON lines and keeps a record in docs/benchmarks.md.
+bench: setup build
+	@$(DEVEL) && bash $(CURDIR)/docs/run_benchmarks.sh $(CURDIR)/docs/benchmarks.md
+
+clean:
+	rm -rf $(BUILD)
