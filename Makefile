@@ -24,7 +24,7 @@ APT_PACKAGES := \
   libros-rosgraph-msgs-dev libvisualization-msgs-dev libactionlib-dev \
   libactionlib-msgs-dev libmove-base-msgs-dev libmap-msgs-dev \
   liburdfdom-dev liburdfdom-headers-dev liburdfdom-tools libeigen3-dev libyaml-cpp-dev \
-  libgtest-dev googletest libsqlite3-dev zlib1g-dev \
+  libgtest-dev googletest libsqlite3-dev zlib1g-dev libpng-dev \
   libceres-dev liboctomap-dev octomap-tools libompl-dev libmrpt-dev liblcm-dev liblcm-bin \
   python3-can python3-serial rviz xvfb
 
@@ -59,8 +59,7 @@ test: setup build
 	  || { tail -50 $(BUILD)/tests-build.log; exit 1; }
 	@$(DEVEL) && $(MAKE) -C $(BUILD) -j1 -k --no-print-directory run_tests 2>&1 | tee $(BUILD)/run_tests.log | \
 	  grep -E "^\[ *(RUN|  FAILED|  PASSED) |FAILURE|ERROR|failures|Ran [0-9]+ test" || true
-	@$(DEVEL) && catkin_test_results --verbose $(BUILD)/test_results | tail -40; \
-	  $(DEVEL) && catkin_test_results $(BUILD)/test_results
+	@$(DEVEL) && /usr/bin/python3 $(CURDIR)/.ci/test_summary.py $(BUILD)/test_results
 
 # The main job: a simulated circuit with the default sensor; writes picture and figures.
 demo: setup build

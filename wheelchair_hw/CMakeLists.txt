@@ -23,6 +23,7 @@ add_library(wheelchair_model
   src/wheelchair_model.cpp
   src/sensor_config.cpp
   src/urdf_writer.cpp
+  src/atomic_file.cpp
 )
 target_link_libraries(wheelchair_model yaml-cpp)
 

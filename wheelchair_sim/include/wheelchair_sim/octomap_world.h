@@ -1,0 +1,42 @@
+#pragma once
+
+#include <map>
+#include <memory>
+#include <mutex>
+#include <string>
+
+#include "wheelchair_sim/world.h"
+
+namespace octomap {
+class OcTree;
+}
+
+namespace wheelchair_sim {
+
+// A 3D world from an OctoMap (.bt or .ot). A LiDAR at height z sees the
+// occupied voxels of the horizontal slice through z; the chair collides with
+// any occupied voxel between the floor and its height. Slices are built on
+// first use and cached (thread-safe).
+class OctomapWorld : public World {
+ public:
+  OctomapWorld(std::string name, std::shared_ptr<const octomap::OcTree> tree);
+  ~OctomapWorld() override;
+  // Throws wheelchair_hw::ConfigError naming the file on bad input.
+  static std::shared_ptr<OctomapWorld> load(const std::string& path);
+
+  std::string name() const override { return name_; }
+  const ObstacleGrid& sliceAt(double z) const override;
+  const ObstacleGrid& collisionGrid(double height) const override;
+  const OccupancyGrid& referenceMap() const override;
+  bool defaultStart(wheelchair_hw::Pose2D& start) const override;
+
+ private:
+  std::string name_;
+  std::shared_ptr<const octomap::OcTree> tree_;
+  mutable std::mutex mutex_;
+  mutable std::map<long, std::unique_ptr<ObstacleGrid>> slices_;
+  mutable std::map<long, std::unique_ptr<ObstacleGrid>> collision_;
+  mutable std::unique_ptr<OccupancyGrid> reference_;
+};
+
+}  // namespace wheelchair_sim
