@@ -17,6 +17,7 @@ APT_PACKAGES := \
   python3-yaml python3-numpy python3-matplotlib \
   ros-base-dev libroscpp-dev rosbash python3-roslaunch python3-rostest python3-rosunit \
   python3-rosbag python3-rosmsg python3-rosgraph python3-tf2-ros tf2-tools \
+  python3-sensor-msgs python3-nav-msgs python3-geometry-msgs python3-rosgraph-msgs \
   libnodelet-dev libnodeletlib-dev libnodeletlib-tools pluginlib-dev \
   libtf2-ros-dev libtf2-dev libtf2-geometry-msgs-dev librostest-dev \
   librosbag-dev librosbag-storage-dev \

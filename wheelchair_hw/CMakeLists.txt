@@ -5,9 +5,16 @@ set(CMAKE_CXX_STANDARD 17)
 set(CMAKE_CXX_STANDARD_REQUIRED ON)
 add_compile_options(-Wall -Wextra)
 
-find_package(catkin REQUIRED)
+# The ROS messages are only for the conversions library (the ROS skin); the
+# core library wheelchair_model never sees them.
+set(ROS_COMPONENTS roscpp sensor_msgs nav_msgs geometry_msgs tf2_msgs)
+find_package(catkin REQUIRED COMPONENTS ${ROS_COMPONENTS})
 find_package(yaml-cpp REQUIRED)
 
+# wheelchair_ros_conversions is deliberately not in LIBRARIES (nor the ROS
+# packages in CATKIN_DEPENDS): ${wheelchair_hw_LIBRARIES} is what every
+# ROS-free core links, so it must stay free of ROS. ROS skins in this
+# workspace link the target wheelchair_ros_conversions by name.
 catkin_package(
   INCLUDE_DIRS include
   LIBRARIES wheelchair_model yaml-cpp
@@ -30,7 +37,13 @@ target_link_libraries(wheelchair_model yaml-cpp)
 add_executable(write_urdf src/write_urdf_main.cpp)
 target_link_libraries(write_urdf wheelchair_model)
 
-install(TARGETS wheelchair_model write_urdf
+# ROS skin: the one place where plain types become ROS messages and back.
+add_library(wheelchair_ros_conversions src/ros/ros_conversions.cpp)
+target_include_directories(wheelchair_ros_conversions PUBLIC ${catkin_INCLUDE_DIRS})
+target_link_libraries(wheelchair_ros_conversions PUBLIC wheelchair_model ${catkin_LIBRARIES})
+add_dependencies(wheelchair_ros_conversions ${catkin_EXPORTED_TARGETS})
+
+install(TARGETS wheelchair_model wheelchair_ros_conversions write_urdf
   ARCHIVE DESTINATION ${CATKIN_PACKAGE_LIB_DESTINATION}
   LIBRARY DESTINATION ${CATKIN_PACKAGE_LIB_DESTINATION}
   RUNTIME DESTINATION ${CATKIN_PACKAGE_BIN_DESTINATION})
@@ -46,4 +59,7 @@ if(CATKIN_ENABLE_TESTING)
     test/test_urdf_writer.cpp)
   target_include_directories(test_wheelchair_model PRIVATE ${URDFDOM_INCLUDE_DIRS})
   target_link_libraries(test_wheelchair_model wheelchair_model ${URDFDOM_LIBRARIES} gtest_main)
+
+  catkin_add_gtest(test_ros_conversions test/test_ros_conversions.cpp)
+  target_link_libraries(test_ros_conversions wheelchair_ros_conversions gtest_main)
 endif()

@@ -11,6 +11,11 @@
 
   <buildtool_depend>catkin</buildtool_depend>
   <depend>yaml-cpp</depend>
+  <depend>roscpp</depend>
+  <depend>sensor_msgs</depend>
+  <depend>nav_msgs</depend>
+  <depend>geometry_msgs</depend>
+  <depend>tf2_msgs</depend>
   <test_depend>urdfdom</test_depend>
   <test_depend>rosunit</test_depend>
 </package>

@@ -42,7 +42,10 @@ if(CATKIN_ENABLE_TESTING)
   catkin_add_gtest(test_sim_core
     test/test_map_file.cpp
     test/test_obstacle_grid.cpp
-    test/test_ray_caster.cpp)
+    test/test_ray_caster.cpp
+    test/test_odometry_noise.cpp
+    test/test_simulation.cpp
+    test/test_circuit_files.cpp)
   target_link_libraries(test_sim_core wheelchair_sim_core gtest_main)
   target_compile_definitions(test_sim_core PRIVATE WORLDS_DIR="${WORLDS_OUTPUT_DIR}")
 endif()
@@ -50,5 +53,85 @@ endif()
 # --- worlds from the radish corrected logs (block owned by the world builder) ---
 
 # --- 3D worlds and the small room (block owned by the OctoMap world) ---
+# make_world builds a hand-made world from its text description (worlds/*.world.yaml).
+add_executable(make_world tools/make_world_main.cpp)
+target_link_libraries(make_world wheelchair_sim_core)
+install(TARGETS make_world RUNTIME DESTINATION ${CATKIN_PACKAGE_BIN_DESTINATION})
+
+# The small room as a 2D map and, furnished, as an OctoMap (only a .bt: a
+# small_room_3d.yaml would be found first by the world loader).
+set(WORLD_DESCRIPTIONS_DIR ${CMAKE_CURRENT_SOURCE_DIR}/worlds)
+add_custom_command(
+  OUTPUT ${WORLDS_OUTPUT_DIR}/small_room.yaml ${WORLDS_OUTPUT_DIR}/small_room.pgm
+  COMMAND make_world --description ${WORLD_DESCRIPTIONS_DIR}/small_room.world.yaml
+          --out-dir ${WORLDS_OUTPUT_DIR} --2d
+  DEPENDS make_world ${WORLD_DESCRIPTIONS_DIR}/small_room.world.yaml
+  COMMENT "Generating the small room (2D map)")
+add_custom_command(
+  OUTPUT ${WORLDS_OUTPUT_DIR}/small_room_3d.bt
+  COMMAND make_world --description ${WORLD_DESCRIPTIONS_DIR}/small_room_3d.world.yaml
+          --out-dir ${WORLDS_OUTPUT_DIR} --3d
+  DEPENDS make_world ${WORLD_DESCRIPTIONS_DIR}/small_room_3d.world.yaml
+  COMMENT "Generating the furnished small room (OctoMap)")
+add_custom_target(small_room_worlds ALL DEPENDS
+  ${WORLDS_OUTPUT_DIR}/small_room.yaml ${WORLDS_OUTPUT_DIR}/small_room.pgm ${WORLDS_OUTPUT_DIR}/small_room_3d.bt)
+
+if(CATKIN_ENABLE_TESTING)
+  catkin_add_gtest(test_worlds test/test_worlds.cpp)
+  target_link_libraries(test_worlds wheelchair_sim_core gtest_main)
+  target_compile_definitions(test_worlds PRIVATE WORLDS_DIR="${WORLDS_OUTPUT_DIR}"
+    WORLD_DESCRIPTIONS_DIR="${WORLD_DESCRIPTIONS_DIR}" MAKE_WORLD="$<TARGET_FILE:make_world>")
+  add_dependencies(test_worlds small_room_worlds make_world)
+endif()
 
 # --- ROS skin: Sim nodelet, run_circuit, rostest (block owned by the ROS side) ---
+# The ROS skin sees ROS headers through its own targets only; the core above
+# stays ROS-free. Messages are converted by wheelchair_hw's conversions library.
+set(ROS_SKIN_INCLUDE_DIRS ${catkin_INCLUDE_DIRS})
+
+# run_circuit: a circuit in lockstep, recorded to a bag, TUM files, picture.
+add_executable(run_circuit tools/run_circuit_main.cpp)
+target_include_directories(run_circuit PRIVATE ${ROS_SKIN_INCLUDE_DIRS})
+target_link_libraries(run_circuit wheelchair_sim_core wheelchair_ros_conversions ${catkin_LIBRARIES})
+install(TARGETS run_circuit RUNTIME DESTINATION ${CATKIN_PACKAGE_BIN_DESTINATION})
+
+# The Sim nodelet (pluginlib export: nodelet_plugins.xml, declared in package.xml).
+add_library(wheelchair_sim_nodelet src/ros/sim_nodelet.cpp)
+target_include_directories(wheelchair_sim_nodelet PRIVATE ${ROS_SKIN_INCLUDE_DIRS})
+target_link_libraries(wheelchair_sim_nodelet wheelchair_sim_core wheelchair_ros_conversions ${catkin_LIBRARIES})
+install(TARGETS wheelchair_sim_nodelet
+  ARCHIVE DESTINATION ${CATKIN_PACKAGE_LIB_DESTINATION}
+  LIBRARY DESTINATION ${CATKIN_PACKAGE_LIB_DESTINATION})
+install(FILES nodelet_plugins.xml DESTINATION ${CATKIN_PACKAGE_SHARE_DESTINATION})
+install(DIRECTORY launch DESTINATION ${CATKIN_PACKAGE_SHARE_DESTINATION})
+
+if(CATKIN_ENABLE_TESTING)
+  # ROS-free: the map picture and the setup shared by run_circuit and the nodelet.
+  catkin_add_gtest(test_sim_skin_core test/test_map_picture.cpp)
+  target_link_libraries(test_sim_skin_core wheelchair_sim_core gtest_main)
+
+  # run_circuit as a process, on the small room (no ROS master).
+  catkin_add_gtest(test_run_circuit test/test_run_circuit.cpp)
+  target_include_directories(test_run_circuit PRIVATE ${ROS_SKIN_INCLUDE_DIRS})
+  target_link_libraries(test_run_circuit ${catkin_LIBRARIES} gtest_main)
+  target_compile_definitions(test_run_circuit PRIVATE RUN_CIRCUIT="$<TARGET_FILE:run_circuit>")
+  add_dependencies(test_run_circuit run_circuit)
+  if(TARGET small_room_worlds)
+    add_dependencies(test_run_circuit small_room_worlds)
+  endif()
+
+  # The nodelet in a manager, checked by a Python node.
+  find_package(rostest REQUIRED)
+  add_rostest(test/sim_nodelet.test DEPENDENCIES wheelchair_sim_nodelet)
+  if(TARGET small_room_worlds)
+    add_dependencies(tests small_room_worlds)
+  endif()
+endif()
+# --- end of ROS skin ---
+
+# --- benchmarks (sim_rtf is ROS- and MRPT-free so its RSS is the simulator's own) ---
+add_executable(sim_rtf tools/sim_rtf_main.cpp)
+target_link_libraries(sim_rtf wheelchair_sim_core)
+find_package(mrpt-maps REQUIRED)
+add_executable(sim_bench tools/sim_bench_main.cpp)
+target_link_libraries(sim_bench wheelchair_sim_core mrpt::maps)

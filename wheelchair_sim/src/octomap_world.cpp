@@ -6,6 +6,8 @@
 #include <cmath>
 #include <fstream>
 #include <limits>
+#include <sstream>
+#include <vector>
 
 #include "wheelchair_hw/config_error.h"
 
@@ -22,6 +24,79 @@ std::string stem(const std::string& path) {
   std::string name = path.substr(path.find_last_of('/') + 1);
   const auto dot = name.find_last_of('.');
   return dot == std::string::npos ? name : name.substr(0, dot);
+}
+
+// OctoMap's binary reader trusts its input: past the end of a truncated file
+// it decodes uninitialised bytes, and it recurses once per level without a
+// depth limit, so corrupt data can overflow the stack. This walks the node
+// stream of a .bt file without building anything and throws a ConfigError on
+// a bad header, data that ends early, a tree deeper than 16 levels or a node
+// count that does not match the header.
+void checkBinaryOctomap(const std::string& path, const std::string& content) {
+  std::size_t pos = 0;
+  unsigned long expected = 0;
+  bool have_size = false, have_res = false, have_data = false;
+  while (!have_data) {
+    const std::size_t eol = content.find('\n', pos);
+    if (eol == std::string::npos) throw ConfigError(path, "byte " + std::to_string(pos), "truncated OctoMap header");
+    std::istringstream line(content.substr(pos, eol - pos));
+    const std::string where = "byte " + std::to_string(pos);
+    pos = eol + 1;
+    std::string token;
+    if (!(line >> token) || token[0] == '#') continue;
+    if (token == "data") {
+      have_data = true;
+    } else if (token == "size") {
+      long value = -1;
+      if (!(line >> value) || value < 0) throw ConfigError(path, where, "bad 'size' in the OctoMap header");
+      expected = static_cast<unsigned long>(value);
+      have_size = true;
+    } else if (token == "res") {
+      double res = 0.0;
+      if (!(line >> res) || !(res > 0.0) || !std::isfinite(res)) {
+        throw ConfigError(path, where, "bad 'res' in the OctoMap header");
+      }
+      have_res = true;
+    }
+  }
+  if (!have_size || !have_res) throw ConfigError(path, "", "the OctoMap header lacks 'size' or 'res'");
+  if (expected == 0) return;
+
+  // Each node is 2 bytes holding a 2-bit code per child (00 none, 01 free
+  // leaf, 10 occupied leaf, 11 inner); inner children follow depth first.
+  constexpr std::size_t kMaxDepth = 16;
+  std::vector<int> inner_left{1};  // per open level: inner nodes still to read (the root first)
+  unsigned long nodes = 1;
+  while (!inner_left.empty()) {
+    if (inner_left.back() == 0) {
+      inner_left.pop_back();
+      continue;
+    }
+    --inner_left.back();
+    const std::size_t depth = inner_left.size() - 1;  // of the node read now
+    if (pos + 2 > content.size()) {
+      throw ConfigError(path, "byte " + std::to_string(pos), "OctoMap data ends early (truncated file?)");
+    }
+    int inner = 0;
+    for (int b = 0; b < 2; ++b) {
+      const unsigned char bits = static_cast<unsigned char>(content[pos + b]);
+      for (int child = 0; child < 4; ++child) {
+        const int code = (bits >> (2 * child)) & 3;
+        nodes += code != 0;
+        inner += code == 3;
+      }
+    }
+    if (inner > 0 && depth + 1 >= kMaxDepth) {
+      throw ConfigError(path, "byte " + std::to_string(pos), "OctoMap data is deeper than 16 levels");
+    }
+    pos += 2;
+    inner_left.push_back(inner);
+  }
+  if (nodes != expected) {
+    throw ConfigError(path, "size",
+                      "the OctoMap data holds " + std::to_string(nodes) + " nodes, the header says " +
+                          std::to_string(expected));
+  }
 }
 
 // Marks, in a grid covering the tree's extent, the cells under every occupied
@@ -77,8 +152,13 @@ std::shared_ptr<OctomapWorld> OctomapWorld::load(const std::string& path) {
       throw ConfigError(path, "byte 0", "not a binary OctoMap (.bt) file");
     }
     in.seekg(0);
+    std::ostringstream content;
+    content << in.rdbuf();
+    if (in.bad()) throw ConfigError(path, "", "read error");
+    checkBinaryOctomap(path, content.str());
+    std::istringstream data(content.str());
     tree = std::make_shared<octomap::OcTree>(0.05);
-    if (!tree->readBinary(in)) throw ConfigError(path, "", "corrupt binary OctoMap data");
+    if (!tree->readBinary(data)) throw ConfigError(path, "", "corrupt binary OctoMap data");
   } else {
     std::string header;
     std::getline(in, header);

@@ -1,0 +1,141 @@
+#include "wheelchair_hw/ros_conversions.h"
+
+#include <cmath>
+#include <stdexcept>
+
+namespace wheelchair_hw {
+
+ros::Time toRosTime(double seconds) {
+  if (!std::isfinite(seconds) || seconds < 0.0 || seconds > 4294967295.0) {
+    throw std::invalid_argument("time " + std::to_string(seconds) + " s is not representable as ros::Time");
+  }
+  return ros::Time(seconds);
+}
+
+geometry_msgs::Quaternion yawToQuaternion(double yaw) {
+  geometry_msgs::Quaternion q;
+  const double half = 0.5 * yaw;
+  q.x = 0.0;
+  q.y = 0.0;
+  q.z = std::sin(half);
+  q.w = std::cos(half);
+  return q;
+}
+
+double quaternionToYaw(const geometry_msgs::Quaternion& q) {
+  return std::atan2(2.0 * (q.w * q.z + q.x * q.y), 1.0 - 2.0 * (q.y * q.y + q.z * q.z));
+}
+
+geometry_msgs::Pose toPoseMsg(const Pose2D& pose, double z) {
+  geometry_msgs::Pose p;
+  p.position.x = pose.x;
+  p.position.y = pose.y;
+  p.position.z = z;
+  p.orientation = yawToQuaternion(pose.theta);
+  return p;
+}
+
+Pose2D fromPoseMsg(const geometry_msgs::Pose& pose) {
+  return {pose.position.x, pose.position.y, normalizeAngle(quaternionToYaw(pose.orientation))};
+}
+
+geometry_msgs::Transform toTransformMsg(const Pose2D& pose, double z) {
+  geometry_msgs::Transform t;
+  t.translation.x = pose.x;
+  t.translation.y = pose.y;
+  t.translation.z = z;
+  t.rotation = yawToQuaternion(pose.theta);
+  return t;
+}
+
+Pose2D fromTransformMsg(const geometry_msgs::Transform& transform) {
+  return {transform.translation.x, transform.translation.y, normalizeAngle(quaternionToYaw(transform.rotation))};
+}
+
+geometry_msgs::TransformStamped toTransformStamped(const Pose2D& pose, const ros::Time& stamp,
+                                                   const std::string& parent_frame,
+                                                   const std::string& child_frame) {
+  geometry_msgs::TransformStamped t;
+  t.header.stamp = stamp;
+  t.header.frame_id = parent_frame;
+  t.child_frame_id = child_frame;
+  t.transform = toTransformMsg(pose);
+  return t;
+}
+
+geometry_msgs::TransformStamped mountTransform(const SensorMount& mount, const ros::Time& stamp,
+                                               const std::string& base_frame) {
+  geometry_msgs::TransformStamped t;
+  t.header.stamp = stamp;
+  t.header.frame_id = base_frame;
+  t.child_frame_id = mount.frameId();
+  t.transform = toTransformMsg(mount.pose(), mount.z);
+  return t;
+}
+
+nav_msgs::Odometry toOdometry(const Pose2D& pose, const VelocityCommand& velocity, const ros::Time& stamp,
+                              const std::string& frame, const std::string& child_frame,
+                              const OdometryVariances& variances) {
+  nav_msgs::Odometry odom;
+  odom.header.stamp = stamp;
+  odom.header.frame_id = frame;
+  odom.child_frame_id = child_frame;
+  odom.pose.pose = toPoseMsg(pose);
+  odom.twist.twist.linear.x = velocity.linear;
+  odom.twist.twist.angular.z = velocity.angular;
+  // Row-major 6 x 6 over (x, y, z, roll, pitch, yaw).
+  odom.pose.covariance[0] = variances.x;
+  odom.pose.covariance[7] = variances.y;
+  odom.pose.covariance[35] = variances.yaw;
+  odom.twist.covariance[0] = variances.linear;
+  odom.twist.covariance[35] = variances.angular;
+  return odom;
+}
+
+void toLaserScan(const Scan& scan, const ros::Time& stamp, sensor_msgs::LaserScan& out) {
+  out.header.stamp = stamp;
+  out.header.frame_id = scan.mount.frameId();
+  out.angle_min = static_cast<float>(scan.angle_min);
+  const std::size_t n = scan.ranges.size();
+  out.angle_max = static_cast<float>(scan.angle_min + (n > 0 ? static_cast<double>(n - 1) : 0.0) * scan.angle_increment);
+  out.angle_increment = static_cast<float>(scan.angle_increment);
+  out.time_increment = 0.0f;
+  out.scan_time = static_cast<float>(scan.scan_time);
+  out.range_min = static_cast<float>(scan.mount.min_range);
+  out.range_max = static_cast<float>(scan.mount.max_range);
+  out.ranges = scan.ranges;
+  out.intensities.clear();
+}
+
+sensor_msgs::LaserScan toLaserScan(const Scan& scan, const ros::Time& stamp) {
+  sensor_msgs::LaserScan out;
+  toLaserScan(scan, stamp, out);
+  return out;
+}
+
+Scan fromLaserScan(const sensor_msgs::LaserScan& msg, const SensorMount& mount) {
+  if (msg.ranges.empty()) throw std::invalid_argument("LaserScan in '" + msg.header.frame_id + "' has no ranges");
+  if (!std::isfinite(msg.angle_min) || !std::isfinite(msg.angle_increment)) {
+    throw std::invalid_argument("LaserScan in '" + msg.header.frame_id + "' has non-finite angles");
+  }
+  Scan scan;
+  scan.stamp = msg.header.stamp.toSec();
+  scan.angle_min = msg.angle_min;
+  scan.angle_increment = msg.angle_increment;
+  scan.scan_time = msg.scan_time;
+  scan.ranges = msg.ranges;
+  scan.mount = mount;
+  scan.mount.min_range = msg.range_min;
+  scan.mount.max_range = msg.range_max;
+  scan.mount.beams = static_cast<int>(msg.ranges.size());
+  const double n = static_cast<double>(msg.ranges.size());
+  const double span = std::fabs(msg.angle_increment) * n;
+  // A full circle does not repeat its first beam (SensorMount's convention).
+  scan.mount.fov = std::fabs(span - 2.0 * M_PI) < 0.5 * std::fabs(msg.angle_increment) + 1e-6
+                       ? 2.0 * M_PI
+                       : std::fabs(msg.angle_increment) * (n - 1.0);
+  if (msg.scan_time > 0.0f) scan.mount.rate_hz = 1.0 / msg.scan_time;
+  return scan;
+}
+
+}  // namespace wheelchair_hw
