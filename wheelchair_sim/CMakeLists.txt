@@ -51,6 +51,57 @@ if(CATKIN_ENABLE_TESTING)
 endif()
 
 # --- worlds from the radish corrected logs (block owned by the world builder) ---
+# build_world ray-traces the corrected scans of a CARMEN log into a map_server map.
+add_executable(build_world tools/build_world_main.cpp)
+target_link_libraries(build_world wheelchair_sim_core)
+install(TARGETS build_world RUNTIME DESTINATION ${CATKIN_PACKAGE_BIN_DESTINATION})
+
+# intel, aces, freiburg079 and csail from ${DATASETS_DIR}/radish_corrected_logs
+# (regenerated when the log or build_world changes); skipped with a warning
+# when the dataset is not there.
+set(RADISH_LOGS_DIR ${DATASETS_DIR}/radish_corrected_logs)
+set(RADISH_WORLDS intel:intel-corrected aces:aces-corrected
+  freiburg079:freiburg-079-corrected csail:csail-corrected)
+set(RADISH_WORLD_FILES)
+set(RADISH_INTEL_LOG "")
+if(NOT IS_DIRECTORY ${RADISH_LOGS_DIR})
+  message(WARNING "radish worlds not generated: ${RADISH_LOGS_DIR} does not exist")
+  set(RADISH_WORLDS)
+endif()
+foreach(entry ${RADISH_WORLDS})
+  string(REPLACE ":" ";" entry ${entry})
+  list(GET entry 0 world)
+  list(GET entry 1 log)
+  set(log ${RADISH_LOGS_DIR}/${log}.log.gz)
+  if(NOT EXISTS ${log})
+    message(WARNING "radish world '${world}' not generated: ${log} does not exist")
+    continue()
+  endif()
+  if(world STREQUAL "intel")
+    set(RADISH_INTEL_LOG ${log})
+  endif()
+  add_custom_command(
+    OUTPUT ${WORLDS_OUTPUT_DIR}/${world}.yaml ${WORLDS_OUTPUT_DIR}/${world}.pgm
+    COMMAND build_world --log ${log} --out ${WORLDS_OUTPUT_DIR}/${world}
+    DEPENDS build_world ${log}
+    COMMENT "Building world ${world} from ${log}")
+  list(APPEND RADISH_WORLD_FILES ${WORLDS_OUTPUT_DIR}/${world}.yaml ${WORLDS_OUTPUT_DIR}/${world}.pgm)
+endforeach()
+if(RADISH_WORLD_FILES)
+  add_custom_target(radish_worlds ALL DEPENDS ${RADISH_WORLD_FILES})
+endif()
+
+if(CATKIN_ENABLE_TESTING)
+  catkin_add_gtest(test_log_world test/test_log_world.cpp)
+  target_link_libraries(test_log_world wheelchair_sim_core gtest_main)
+  # RADISH_INTEL_LOG is empty without the dataset: the test of the intel world skips then.
+  target_compile_definitions(test_log_world PRIVATE WORLDS_DIR="${WORLDS_OUTPUT_DIR}"
+    RADISH_INTEL_LOG="${RADISH_INTEL_LOG}" BUILD_WORLD="$<TARGET_FILE:build_world>")
+  add_dependencies(test_log_world build_world)
+  if(TARGET radish_worlds)
+    add_dependencies(test_log_world radish_worlds)
+  endif()
+endif()
 
 # --- 3D worlds and the small room (block owned by the OctoMap world) ---
 # make_world builds a hand-made world from its text description (worlds/*.world.yaml).

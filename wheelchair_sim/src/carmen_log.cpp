@@ -119,11 +119,9 @@ CarmenLog::Scan parseFlaser(const LineParser& p, int line) {
   s.odom = p.pose(5 + n, "odometry");
   s.stamp = p.number(8 + n, "ipc timestamp");
   p.trailing(required);
-  // 180 degrees over n beams, the first on the right.
+  // See the header: beam 0 at -90 degrees, pi / n apart for an even n.
   s.angle_min = -M_PI / 2.0;
-  s.angle_increment = M_PI / static_cast<double>(n - 1);
-  if (getenv("FLASER_N")) s.angle_increment = M_PI / static_cast<double>(n);
-  if (getenv("FLASER_OFF")) s.angle_min += atof(getenv("FLASER_OFF"));
+  s.angle_increment = M_PI / static_cast<double>(n % 2 == 0 ? n : n - 1);
   return s;
 }
 
@@ -171,20 +169,25 @@ CarmenLog CarmenLog::read(const std::string& path) {
   bool eof = false;
   while (!eof) {
     // One whole line, however long (gzgets stops at the buffer's end).
+    // A line without its newline is the last one, or the end of what a
+    // damaged file yields: then zlib holds the error.
     line.clear();
     while (true) {
-      if (!gzgets(file.get(), buffer.data(), static_cast<int>(buffer.size()))) {
+      const bool got = gzgets(file.get(), buffer.data(), static_cast<int>(buffer.size())) != nullptr;
+      if (got) line += buffer.data();
+      if (got && !line.empty() && line.back() == '\n') break;
+      if (!got || gzeof(file.get())) {
         int err = Z_OK;
         const char* msg = gzerror(file.get(), &err);
-        if (err != Z_OK && err != Z_STREAM_END) {
+        if (err != Z_OK) {
           const std::string why = err == Z_ERRNO ? std::strerror(errno) : std::string(msg ? msg : "");
           throw ConfigError(path, "line " + std::to_string(number + 1), "read error: " + why);
         }
-        eof = true;
-        break;
+        if (!got) {
+          eof = true;
+          break;
+        }
       }
-      line += buffer.data();
-      if (!line.empty() && line.back() == '\n') break;
     }
     if (eof && line.empty()) break;
     ++number;

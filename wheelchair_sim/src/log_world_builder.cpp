@@ -10,6 +10,27 @@
 
 namespace wheelchair_sim {
 
+// How the defaults were chosen, on the four radish corrected logs at 5 cm.
+// "agree": logged beams (below max_range) that a RayCaster in the built map
+// reproduces within 15 cm; "escape": rays cast every degree from every logged
+// pose that leave the map without hitting anything.
+//
+//                                 intel          aces          fr079          csail
+//                            agree escape   agree escape   agree escape   agree escape
+//   defaults                 90.1% 0.006%   85.0% 0.73%    84.8% 0.040%   84.9% 0.42%
+//   closing_radius 0         90.2% 0.027%   85.2% 1.07%    84.8% 0.046%   85.3% 0.47%
+//   closing_radius 2         89.6% 0.004%   84.5% 0.63%    83.8% 0.037%   84.3% 0.37%
+//   no_return_free_range 8   88.9% 0.042%   84.9% 0.96%    83.2% 1.0%     83.6% 1.25%
+//   occupied_ratio 0.2       89.2% 0.003%   83.2% 0.65%    83.7% 0.017%   83.9% 0.37%
+//   occupied_ratio 0.3       90.4% 0.014%   85.9% 0.96%    84.8% 0.055%   84.9% 0.54%
+//   min_hits 2               90.0% 0.14%    82.9% 3.1%     84.8% 0.074%   84.4% 1.4%
+//
+// Closing with radius 1 cuts the escapes of intel by a factor of 4 and of
+// aces by a third for at most 0.4 points of agreement; radius 2 closes 20 cm
+// openings and costs more agreement for little gain. The remaining escapes
+// leave through open doors into rooms the laser never looked into (no wall
+// was seen there, so there is nothing to close) and through windows.
+
 namespace {
 
 // Exact grid traversal (Amanatides & Woo) in cell units from (u0, v0) to
@@ -157,8 +178,9 @@ LogWorldBuilder::Result LogWorldBuilder::build(const std::vector<CarmenLog::Scan
   const double res = o.resolution;
   const double origin_x = std::floor((min_x - o.margin) / res) * res;
   const double origin_y = std::floor((min_y - o.margin) / res) * res;
-  const double cells_x = std::ceil((max_x + o.margin - origin_x) / res) + 1.0;
-  const double cells_y = std::ceil((max_y + o.margin - origin_y) / res) + 1.0;
+  // Up to the cell that holds max + margin.
+  const double cells_x = std::floor((max_x + o.margin - origin_x) / res) + 1.0;
+  const double cells_y = std::floor((max_y + o.margin - origin_y) / res) + 1.0;
   if (cells_x * cells_y > static_cast<double>(o.max_cells)) {
     throw std::runtime_error("the map would have " + std::to_string(static_cast<long long>(cells_x)) + " x " +
                              std::to_string(static_cast<long long>(cells_y)) + " cells, more than max_cells (" +

@@ -134,8 +134,9 @@ std::unique_ptr<ObstacleGrid> project(const octomap::OcTree& tree, double z_low,
 }
 }  // namespace
 
-OctomapWorld::OctomapWorld(std::string name, std::shared_ptr<const octomap::OcTree> tree)
-    : name_(std::move(name)), tree_(std::move(tree)) {}
+OctomapWorld::OctomapWorld(std::string name, std::shared_ptr<const octomap::OcTree> tree, bool has_start,
+                           const wheelchair_hw::Pose2D& start)
+    : name_(std::move(name)), tree_(std::move(tree)), has_start_(has_start), start_(start) {}
 
 OctomapWorld::~OctomapWorld() = default;
 
@@ -145,6 +146,8 @@ std::shared_ptr<OctomapWorld> OctomapWorld::load(const std::string& path) {
   std::ifstream in(path, std::ios::binary);
   if (!in) throw ConfigError(path, "", "cannot open OctoMap file");
   std::shared_ptr<octomap::OcTree> tree;
+  bool has_start = false;
+  wheelchair_hw::Pose2D start;
   if (endsWith(path, ".bt")) {
     std::string header;
     std::getline(in, header);
@@ -156,6 +159,17 @@ std::shared_ptr<OctomapWorld> OctomapWorld::load(const std::string& path) {
     content << in.rdbuf();
     if (in.bad()) throw ConfigError(path, "", "read error");
     checkBinaryOctomap(path, content.str());
+    // The project's start pose, if the header carries one.
+    const std::string tag = "\n# wheelchair_sim start:";
+    const std::size_t at = content.str().find(tag);
+    const std::size_t data_at = content.str().find("\ndata\n");
+    if (at != std::string::npos && at < data_at) {
+      std::istringstream fields(content.str().substr(at + tag.size(), 200));
+      if (!(fields >> start.x >> start.y >> start.theta) || !std::isfinite(start.x + start.y + start.theta)) {
+        throw ConfigError(path, "byte " + std::to_string(at + 1), "bad 'wheelchair_sim start' header line");
+      }
+      has_start = true;
+    }
     std::istringstream data(content.str());
     tree = std::make_shared<octomap::OcTree>(0.05);
     if (!tree->readBinary(data)) throw ConfigError(path, "", "corrupt binary OctoMap data");
@@ -171,12 +185,13 @@ std::shared_ptr<OctomapWorld> OctomapWorld::load(const std::string& path) {
     tree.reset(octree);
   }
   if (tree->size() == 0) throw ConfigError(path, "", "the OctoMap is empty");
-  return std::make_shared<OctomapWorld>(stem(path), tree);
+  return std::make_shared<OctomapWorld>(stem(path), tree, has_start, start);
 }
 
 const ObstacleGrid& OctomapWorld::sliceAt(double z) const {
   const double res = tree_->getResolution();
-  const long key = static_cast<long>(std::floor(z / res));
+  // The small epsilon keeps z = 0.30 in the layer [0.30, 0.35) despite 0.3 / 0.05 = 5.999...
+  const long key = static_cast<long>(std::floor(z / res + 1e-9));
   std::lock_guard<std::mutex> lock(mutex_);
   auto& slot = slices_[key];
   if (!slot) {
@@ -210,6 +225,9 @@ const OccupancyGrid& OctomapWorld::referenceMap() const {
   return *reference_;
 }
 
-bool OctomapWorld::defaultStart(wheelchair_hw::Pose2D&) const { return false; }
+bool OctomapWorld::defaultStart(wheelchair_hw::Pose2D& start) const {
+  if (has_start_) start = start_;
+  return has_start_;
+}
 
 }  // namespace wheelchair_sim

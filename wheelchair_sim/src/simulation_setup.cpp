@@ -28,7 +28,15 @@ SimulationSetup::SimulationSetup(const Options& options) : options_(options) {
   }
 
   if (options_.world.empty()) throw ConfigError("", p + "world", "no world given");
-  world_file_ = WorldLoader::resolve(options_.world);
+  try {
+    world_file_ = WorldLoader::resolve(options_.world);
+  } catch (const ConfigError& e) {
+    // The loader names the option as a command line does; say it the adapter's way.
+    const std::string head = (e.file().empty() ? std::string("<input>") : e.file()) + ": " + e.key() + ": ";
+    const std::string what = e.what();
+    if (e.key() != "--world" || p == "--" || what.compare(0, head.size(), head) != 0) throw;
+    throw ConfigError(e.file(), p + "world", what.substr(head.size()));
+  }
   world_ = WorldLoader::load(world_file_);
 
   if (!options_.circuit.empty()) circuit_ = Circuit::load(options_.circuit, model_);

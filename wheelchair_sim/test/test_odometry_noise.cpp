@@ -120,11 +120,11 @@ TEST(Random, StreamsAreReproducibleAndDistinct) {
     EXPECT_NE(va, c.next());
     EXPECT_NE(va, d.next());
   }
-  // Fixed value: the generator is portable, not the standard library's.
+  // Fixed values: the stream is the project's own, not the standard library's,
+  // so a change to it (which would change every recorded result) is caught.
   Random e(1, 0);
-  const uint64_t first = e.next();
-  Random f(1, 0);
-  EXPECT_EQ(first, f.next());
+  EXPECT_EQ(e.next(), 13022637563981439720ull);
+  EXPECT_EQ(e.normal(), -0.7658233431735556);
   double sum = 0.0, sq = 0.0;
   for (int i = 0; i < 100000; ++i) {
     const double x = e.normal();
@@ -133,4 +133,26 @@ TEST(Random, StreamsAreReproducibleAndDistinct) {
   }
   EXPECT_NEAR(sum / 100000, 0.0, 0.015);
   EXPECT_NEAR(sq / 100000, 1.0, 0.015);
+}
+
+TEST(Random, NormalHasGaussianTails) {
+  // Checks the ziggurat's layers, wedges and tail against the normal CDF.
+  Random r(77);
+  const int n = 2000000;
+  int beyond1 = 0, beyond2 = 0, beyond3 = 0, beyond4 = 0;
+  for (int i = 0; i < n; ++i) {
+    const double x = std::fabs(r.normal());
+    beyond1 += x > 1.0;
+    beyond2 += x > 2.0;
+    beyond3 += x > 3.0;
+    beyond4 += x > 3.6;  // beyond the ziggurat's base strip: the tail algorithm
+  }
+  auto expect = [n](int count, double p) {
+    const double se = std::sqrt(p * (1 - p) / n);
+    EXPECT_NEAR(static_cast<double>(count) / n, p, 5 * se) << "p = " << p;
+  };
+  expect(beyond1, std::erfc(1.0 / std::sqrt(2.0)));
+  expect(beyond2, std::erfc(2.0 / std::sqrt(2.0)));
+  expect(beyond3, std::erfc(3.0 / std::sqrt(2.0)));
+  expect(beyond4, std::erfc(3.6 / std::sqrt(2.0)));
 }

@@ -278,6 +278,11 @@ TEST(SmallRoom, FurnishedRoomLoadsAsOctomapWithAFreeCorridor) {
   const auto world = WorldLoader::load("small_room_3d");
   ASSERT_NE(dynamic_cast<OctomapWorld*>(world.get()), nullptr);
   EXPECT_EQ(world->name(), "small_room_3d");
+  // The start pose travels in the .bt header.
+  wheelchair_hw::Pose2D start;
+  ASSERT_TRUE(world->defaultStart(start));
+  EXPECT_DOUBLE_EQ(start.x, -6.0);
+  EXPECT_DOUBLE_EQ(start.y, 0.0);
 
   // The circuit's corridor is free for the 1.2 m chair, at every height.
   const ObstacleGrid& collision = world->collisionGrid(1.2);

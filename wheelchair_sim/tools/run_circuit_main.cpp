@@ -51,8 +51,8 @@ using wheelchair_sim::Simulation;
 // ("no time" to tf and rosbag).
 constexpr double kEpoch = 1000.0;
 
-volatile std::sig_atomic_t g_interrupted = 0;
-void onSignal(int) { g_interrupted = 1; }
+volatile std::sig_atomic_t g_interrupted = 0;  // the signal's number
+void onSignal(int sig) { g_interrupted = sig; }
 
 struct Interrupted : std::runtime_error {
   Interrupted() : std::runtime_error("interrupted") {}
@@ -358,7 +358,7 @@ int main(int argc, char** argv) {
     return run(args);
   } catch (const Interrupted&) {
     std::cerr << "run_circuit: interrupted; nothing written under the final names\n";
-    return 130;
+    return 128 + static_cast<int>(g_interrupted);
   } catch (const std::exception& e) {
     std::cerr << "run_circuit: " << e.what() << "\n";
     return 1;

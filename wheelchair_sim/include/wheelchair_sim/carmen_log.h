@@ -12,10 +12,15 @@ namespace wheelchair_sim {
 //
 // Read messages:
 //   FLASER n r_1 .. r_n x y theta odom_x odom_y odom_theta ipc_timestamp [host [logger_timestamp]]
-//     The old front-laser format. It states no angles: beam i points at
-//     -pi/2 + i * pi / (n - 1), the laser's 180 degree field of view spread
-//     over the n beams, first beam on the right (see carmen_log.cpp for how
-//     this was checked against the radish logs).
+//     The old front-laser format. It states no angles: the first beam points
+//     right (-90 degrees) and the beams are a whole fraction of 180 degrees
+//     apart, pi / n for an even n, pi / (n - 1) for an odd n. So 181 or 361
+//     beams span -90..+90 degrees, while 180 (intel, aces) or 360 (fr079)
+//     beams stop one step short of +90, as GMapping's CARMEN reader has it.
+//     Checked on the radish logs: with pi / (n - 1) for the 180-beam intel
+//     log only 88 % instead of 90 % of the logged beams are reproduced within
+//     15 cm by the built map (aces: 82 % instead of 85 %), and shifting the
+//     beams by +-0.5 degrees makes every log worse.
 //   ROBOTLASER1 type start_angle fov resolution max_range accuracy remission_mode
 //               n r_1 .. r_n m e_1 .. e_m laser_x laser_y laser_theta robot_x robot_y
 //               robot_theta tv rv forward_safety side_safety turn_axis ipc_timestamp

@@ -20,6 +20,11 @@ namespace wheelchair_sim {
 // free_ratio; otherwise unknown. Finally the occupied cells are closed
 // morphologically so that walls have no gaps a simulated ray can slip
 // through (see closing_radius).
+//
+// The defaults were chosen on the four radish logs with two measures: how
+// many logged beams a RayCaster in the built map reproduces within 15 cm,
+// and how many rays cast in all directions from the logged poses leave the
+// map without hitting anything ("escape"). Numbers in log_world_builder.cpp.
 class LogWorldBuilder {
  public:
   struct Options {
@@ -33,12 +38,13 @@ class LogWorldBuilder {
     // a reading too long to trust (the pose's angular error moves a 40 m
     // endpoint by several cells).
     double max_range = 40.0;
-    // A no-return beam marks no endpoint, but the space in front of the
-    // laser it looked through is free: cells up to this range (m) get a
-    // miss. Nothing within this range reflected the beam, so unless the
-    // surface is glass or black it is free; glancing through real walls is
-    // outvoted by their hits. 0 skips no-return beams altogether.
-    double no_return_free_range = 8.0;
+    // A no-return beam marks no endpoint; with this > 0 the cells up to this
+    // range (m) along it get a miss. Default 0: no-return beams are skipped.
+    // They mostly leave through windows and open doors, so tracing them
+    // floods the outside with free cells and, with the poses' angular error,
+    // erodes window frames and the walls they graze: tracing 8 m raised the
+    // escape rate of fr079 from 0.04 % to 1 % and of csail from 0.4 % to 1.2 %.
+    double no_return_free_range = 0.0;
     // Unknown border around everything the scans touched (m).
     double margin = 1.0;
     // Occupied: hit ratio >= occupied_ratio and hits >= min_hits.
@@ -48,7 +54,12 @@ class LogWorldBuilder {
     double free_ratio = 0.25;
     // Morphological closing (dilation then erosion with a square of side
     // 2 r + 1 cells) of the occupied cells: fills gaps of up to 2 r cells in
-    // a wall without thickening it. 0 disables it.
+    // a wall, where beams 1 degree apart left cells unhit, without thickening
+    // the wall the way a dilation would (a one-cell dilation narrows every
+    // doorway by 10 cm, which a 0.65 m wide wheelchair notices). The simulated
+    // LiDAR treats unknown as free, so an unclosed gap lets rays out of the
+    // building. Walls stay 8-connected at least, which the RayCaster's exact
+    // traversal cannot slip through diagonally. 0 disables it.
     int closing_radius = 1;
     // The start pose needs this much clearance (m) to the nearest occupied
     // cell; 0.5 m leaves a 1.2 m x 0.65 m wheelchair rotating about its

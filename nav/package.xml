@@ -1,0 +1,9 @@
+<?xml version="1.0"?>
+<package format="2">
+  <name>wheelchair_nav</name>
+  <version>0.1.0</version>
+  <description>Navigation for the wheelchair: costmap, OMPL global planner, local controller, recovery and frontier exploration.</description>
+  <maintainer email="dev@wheelchair.local">wheelchair developers</maintainer>
+  <license>BSD-3-Clause</license>
+  <buildtool_depend>catkin</buildtool_depend>
+</package>
