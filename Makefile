@@ -35,12 +35,12 @@ all: build
 
 # Installs every system dependency; idempotent (apt-get only runs for missing packages).
 setup:
-	@missing=$$(dpkg-query -W -f='$${Package} $${Status}\n' $(APT_PACKAGES) 2>/dev/null \
-	    | awk '$$4 != "installed" {print $$1}'; \
-	  for p in $(APT_PACKAGES); do dpkg-query -W -f='$${Status}' $$p >/dev/null 2>&1 || echo $$p; done); \
-	missing=$$(echo $$missing | tr ' ' '\n' | sort -u | tr '\n' ' '); \
-	if [ -n "$${missing// /}" ]; then \
-	  echo "make setup: installing $$missing"; \
+	@missing=""; \
+	for p in $(APT_PACKAGES); do \
+	  dpkg-query -W -f='$${Status}' $$p 2>/dev/null | grep -q "ok installed" || missing="$$missing $$p"; \
+	done; \
+	if [ -n "$$missing" ]; then \
+	  echo "make setup: installing$$missing"; \
 	  SUDO=$$([ "$$(id -u)" = 0 ] || echo sudo); \
 	  $$SUDO apt-get update && \
 	  DEBIAN_FRONTEND=noninteractive $$SUDO apt-get install -y --no-install-recommends $$missing; \
@@ -58,8 +58,9 @@ test: setup build
 	@rm -rf $(BUILD)/test_results
 	@$(DEVEL) && $(MAKE) -C $(BUILD) -j$(JOBS) --no-print-directory tests > $(BUILD)/tests-build.log 2>&1 \
 	  || { tail -50 $(BUILD)/tests-build.log; exit 1; }
-	@$(DEVEL) && $(MAKE) -C $(BUILD) -j1 -k --no-print-directory run_tests 2>&1 | tee $(BUILD)/run_tests.log | \
-	  grep -E "^\[ *(RUN|  FAILED|  PASSED) |FAILURE|ERROR|failures|Ran [0-9]+ test" || true
+	@echo "running tests (full log: $(BUILD)/run_tests.log)"
+	@$(DEVEL) && $(MAKE) -C $(BUILD) -j1 -k --no-print-directory run_tests > $(BUILD)/run_tests.log 2>&1 || true
+	@grep -E "^\[  FAILED  \] [A-Za-z]|FAILURE:|ERROR:" $(BUILD)/run_tests.log | sort -u || true
 	@$(DEVEL) && /usr/bin/python3 $(CURDIR)/.ci/test_summary.py $(BUILD)/test_results
 
 # The main job: a simulated circuit with the default sensor; writes picture and figures.
