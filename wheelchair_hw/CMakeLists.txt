@@ -31,6 +31,7 @@ add_library(wheelchair_model
   src/sensor_config.cpp
   src/urdf_writer.cpp
   src/atomic_file.cpp
+  src/json_object.cpp
 )
 target_link_libraries(wheelchair_model yaml-cpp)
 
@@ -56,7 +57,8 @@ if(CATKIN_ENABLE_TESTING)
     test/test_pose2d.cpp
     test/test_placement_perimeter.cpp
     test/test_sensor_config.cpp
-    test/test_urdf_writer.cpp)
+    test/test_urdf_writer.cpp
+    test/test_json_object.cpp)
   target_include_directories(test_wheelchair_model PRIVATE ${URDFDOM_INCLUDE_DIRS})
   target_link_libraries(test_wheelchair_model wheelchair_model ${URDFDOM_LIBRARIES} gtest_main)
 

@@ -13,6 +13,7 @@
 #include <string>
 #include <vector>
 
+#include "wheelchair_hw/test_scratch_dir.h"
 #include "wheelchair_hw/config_error.h"
 #include "wheelchair_sim/carmen_log.h"
 #include "wheelchair_sim/log_world_builder.h"
@@ -26,20 +27,7 @@ using wheelchair_hw::Pose2D;
 
 namespace {
 
-std::string tempDir() {
-  static const std::string dir = [] {
-    char tmpl[] = "/tmp/log_world_testXXXXXX";
-    return std::string(mkdtemp(tmpl));
-  }();
-  return dir;
-}
-
-// Removes the temporary directory after the last test.
-class TempDirCleanup : public ::testing::Environment {
- public:
-  void TearDown() override { std::filesystem::remove_all(tempDir()); }
-};
-const auto* const kCleanup = ::testing::AddGlobalTestEnvironment(new TempDirCleanup);
+const std::string& tempDir() { return wheelchair_hw::testing::scratchRoot(); }
 
 void writeText(const std::string& path, const std::string& text) {
   std::ofstream out(path, std::ios::binary);

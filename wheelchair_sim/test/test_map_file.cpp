@@ -2,6 +2,7 @@
 
 #include <fstream>
 
+#include "wheelchair_hw/test_scratch_dir.h"
 #include "wheelchair_hw/config_error.h"
 #include "wheelchair_sim/gray_image.h"
 #include "wheelchair_sim/grid_world.h"
@@ -12,13 +13,7 @@ using namespace wheelchair_sim;
 using wheelchair_hw::ConfigError;
 
 namespace {
-std::string tempDir() {
-  static const std::string dir = [] {
-    char tmpl[] = "/tmp/map_file_testXXXXXX";
-    return std::string(mkdtemp(tmpl));
-  }();
-  return dir;
-}
+const std::string& tempDir() { return wheelchair_hw::testing::scratchRoot(); }
 
 void writeText(const std::string& path, const std::string& text) {
   std::ofstream out(path, std::ios::binary);

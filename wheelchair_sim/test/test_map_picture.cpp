@@ -7,6 +7,7 @@
 #include <sys/stat.h>
 
 #include "wheelchair_hw/config_error.h"
+#include "wheelchair_hw/test_scratch_dir.h"
 #include "wheelchair_hw/sensor_config.h"
 #include "wheelchair_sim/grid_world.h"
 #include "wheelchair_sim/map_file.h"
@@ -34,29 +35,7 @@ OccupancyGrid room() {
 
 bool same(MapPicture::Colour a, MapPicture::Colour b) { return a.r == b.r && a.g == b.g && a.b == b.b; }
 
-// One scratch folder per test process, removed at the end.
-const std::string& scratchRoot() {
-  static const std::string root = [] {
-    char tmpl[] = "/tmp/map_picture_testXXXXXX";
-    const char* dir = mkdtemp(tmpl);
-    if (!dir) std::abort();
-    return std::string(dir);
-  }();
-  return root;
-}
-
-std::string tempDir() {
-  static int n = 0;
-  const std::string dir = scratchRoot() + "/" + std::to_string(n++);
-  ::mkdir(dir.c_str(), 0755);
-  return dir;
-}
-
-class ScratchCleanup : public ::testing::Environment {
- public:
-  void TearDown() override { (void)std::system(("rm -rf '" + scratchRoot() + "'").c_str()); }
-};
-const auto* const kCleanup = ::testing::AddGlobalTestEnvironment(new ScratchCleanup);
+std::string tempDir() { return wheelchair_hw::testing::scratchDir(); }
 }  // namespace
 
 TEST(MapPicture, ScalesTheLongerSideToMaxPixels) {

@@ -21,6 +21,8 @@
 #include <string>
 #include <vector>
 
+#include "wheelchair_hw/test_scratch_dir.h"
+
 namespace {
 
 struct ProcessResult {
@@ -30,32 +32,7 @@ struct ProcessResult {
   std::string last_line;
 };
 
-// One scratch folder per test process, removed at the end (unless
-// KEEP_TEST_OUTPUT is set); tempDir() hands out fresh folders inside it.
-const std::string& scratchRoot() {
-  static const std::string root = [] {
-    char tmpl[] = "/tmp/run_circuit_testXXXXXX";
-    const char* dir = mkdtemp(tmpl);
-    if (!dir) std::abort();
-    return std::string(dir);
-  }();
-  return root;
-}
-
-std::string tempDir() {
-  static int n = 0;
-  const std::string dir = scratchRoot() + "/" + std::to_string(n++);
-  ::mkdir(dir.c_str(), 0755);
-  return dir;
-}
-
-class ScratchCleanup : public ::testing::Environment {
- public:
-  void TearDown() override {
-    if (std::getenv("KEEP_TEST_OUTPUT") == nullptr) (void)std::system(("rm -rf '" + scratchRoot() + "'").c_str());
-  }
-};
-const auto* const kCleanup = ::testing::AddGlobalTestEnvironment(new ScratchCleanup);
+std::string tempDir() { return wheelchair_hw::testing::scratchDir(); }
 
 std::string readFile(const std::string& path) {
   std::ifstream in(path, std::ios::binary);

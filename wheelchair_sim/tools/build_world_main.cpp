@@ -19,6 +19,7 @@
 #include <string>
 
 #include "wheelchair_hw/config_error.h"
+#include "wheelchair_hw/json_object.h"
 #include "wheelchair_sim/carmen_log.h"
 #include "wheelchair_sim/log_world_builder.h"
 #include "wheelchair_sim/map_file.h"
@@ -49,32 +50,7 @@ double positiveNumber(const std::string& flag, const std::string& text) {
   return v;
 }
 
-std::string jsonString(const std::string& s) {
-  std::string out = "\"";
-  for (char c : s) {
-    if (c == '"' || c == '\\') {
-      out += '\\';
-      out += c;
-    } else if (static_cast<unsigned char>(c) < 0x20) {
-      char buf[8];
-      std::snprintf(buf, sizeof buf, "\\u%04x", c);
-      out += buf;
-    } else {
-      out += c;
-    }
-  }
-  return out + "\"";
-}
-
 // JSON has no infinity: a non-finite number is written as null.
-std::string jsonNumber(double v) {
-  if (!std::isfinite(v)) return "null";
-  std::ostringstream s;
-  s.precision(10);
-  s << v;
-  return s.str();
-}
-
 std::string directoryOf(const std::string& path) {
   const auto slash = path.find_last_of('/');
   if (slash == std::string::npos) return ".";
@@ -159,20 +135,31 @@ int main(int argc, char** argv) {
 
   const auto& g = world.grid;
   const double res = g.resolution();
-  std::cout << "{\"world\": " << jsonString(out_base) << ", \"log\": " << jsonString(log_path)
-            << ", \"width\": " << g.width() << ", \"height\": " << g.height()
-            << ", \"cells\": " << static_cast<std::size_t>(g.width()) * g.height()
-            << ", \"resolution\": " << jsonNumber(res) << ", \"occupied\": " << world.occupied_cells
-            << ", \"free\": " << world.free_cells << ", \"closed\": " << world.closed_cells
-            << ", \"bounds\": [" << jsonNumber(g.originX()) << ", " << jsonNumber(g.originY()) << ", "
-            << jsonNumber(g.originX() + g.width() * res) << ", " << jsonNumber(g.originY() + g.height() * res)
-            << "], \"size_m\": [" << jsonNumber(g.width() * res) << ", " << jsonNumber(g.height() * res)
-            << "], \"scans\": " << world.scans_used << ", \"beams_hit\": " << world.beams_hit
-            << ", \"beams_no_return\": " << world.beams_no_return << ", \"beams_invalid\": " << world.beams_invalid
-            << ", \"start\": [" << jsonNumber(world.start.x) << ", " << jsonNumber(world.start.y) << ", "
-            << jsonNumber(world.start.theta) << "], \"start_scan\": " << world.start_scan
-            << ", \"start_clearance\": " << jsonNumber(world.start_clearance)
-            << ", \"read_seconds\": " << jsonNumber(read_seconds) << ", \"trace_seconds\": " << jsonNumber(trace_seconds)
-            << ", \"wall_seconds\": " << jsonNumber(wall) << "}" << std::endl;
+  const char* const f = "%.10g";
+  std::cout << wheelchair_hw::JsonObject()
+                   .add("world", out_base)
+                   .add("log", log_path)
+                   .add("width", g.width())
+                   .add("height", g.height())
+                   .add("cells", static_cast<uint64_t>(g.width()) * static_cast<uint64_t>(g.height()))
+                   .add("resolution", res, f)
+                   .add("occupied", static_cast<uint64_t>(world.occupied_cells))
+                   .add("free", static_cast<uint64_t>(world.free_cells))
+                   .add("closed", static_cast<uint64_t>(world.closed_cells))
+                   .add("bounds", {g.originX(), g.originY(), g.originX() + g.width() * res,
+                                   g.originY() + g.height() * res}, f)
+                   .add("size_m", {g.width() * res, g.height() * res}, f)
+                   .add("scans", static_cast<uint64_t>(world.scans_used))
+                   .add("beams_hit", static_cast<uint64_t>(world.beams_hit))
+                   .add("beams_no_return", static_cast<uint64_t>(world.beams_no_return))
+                   .add("beams_invalid", static_cast<uint64_t>(world.beams_invalid))
+                   .add("start", {world.start.x, world.start.y, world.start.theta}, f)
+                   .add("start_scan", static_cast<int64_t>(world.start_scan))
+                   .add("start_clearance", world.start_clearance, f)
+                   .add("read_seconds", read_seconds, f)
+                   .add("trace_seconds", trace_seconds, f)
+                   .add("wall_seconds", wall, f)
+                   .str()
+            << std::endl;
   return 0;
 }

@@ -32,6 +32,7 @@
 
 #include "wheelchair_hw/atomic_file.h"
 #include "wheelchair_hw/config_error.h"
+#include "wheelchair_hw/json_object.h"
 #include "wheelchair_hw/ros_conversions.h"
 #include "wheelchair_hw/sensor_config.h"
 #include "wheelchair_hw/stamped_pose.h"
@@ -131,30 +132,6 @@ Arguments parseArguments(int argc, char** argv) {
   }
   if (a.out.empty()) throw UsageError("--out DIR is required");
   return a;
-}
-
-std::string jsonString(const std::string& s) {
-  std::string out = "\"";
-  for (char c : s) {
-    if (c == '"' || c == '\\') {
-      out += '\\';
-      out += c;
-    } else if (static_cast<unsigned char>(c) < 0x20) {
-      char buf[8];
-      std::snprintf(buf, sizeof(buf), "\\u%04x", c);
-      out += buf;
-    } else {
-      out += c;
-    }
-  }
-  return out + "\"";
-}
-
-std::string number(double v, const char* format = "%.6g") {
-  if (!std::isfinite(v)) return "null";
-  char buf[64];
-  std::snprintf(buf, sizeof(buf), format, v);
-  return buf;
 }
 
 void makeDirectories(const std::string& dir) {
@@ -318,27 +295,30 @@ int run(const Arguments& args) {
   const double rtf = result.wall_s > 0.0 ? result.sim_s / result.wall_s : 0.0;
   const wheelchair_hw::Pose2D& gt = sim.groundTruth();
   const wheelchair_hw::Pose2D odom_in_map = setup->start() * sim.odometry();
-  std::ostringstream topics;
-  bool first = true;
-  for (const auto& kv : rec->counts()) {
-    topics << (first ? "" : ", ") << jsonString(kv.first) << ": " << kv.second;
-    first = false;
-  }
+  wheelchair_hw::JsonObject topics;
+  for (const auto& kv : rec->counts()) topics.add(kv.first, static_cast<uint64_t>(kv.second));
   const double total_wall =
       std::chrono::duration<double>(std::chrono::steady_clock::now() - wall_start).count();
-  std::ostringstream line;
-  line << "{\"sim_s\": " << number(result.sim_s, "%.2f") << ", \"wall_s\": " << number(result.wall_s, "%.4f")
-       << ", \"rtf\": " << number(rtf, "%.1f") << ", \"scans\": " << result.scans
-       << ", \"collisions\": " << result.collisions << ", \"ticks\": " << result.ticks
-       << ", \"finished\": " << (result.finished ? "true" : "false") << ", \"world\": " << jsonString(setup->worldFile())
-       << ", \"circuit\": " << jsonString(circuit.name()) << ", \"sensors\": " << setup->sensors().size()
-       << ", \"seed\": " << args.setup.seed << ", \"noise\": " << jsonString(args.setup.noise)
-       << ", \"start\": [" << number(setup->start().x) << ", " << number(setup->start().y) << ", "
-       << number(setup->start().theta) << "], \"start_from\": " << jsonString(setup->startSource())
-       << ", \"final_ground_truth\": [" << number(gt.x) << ", " << number(gt.y) << ", " << number(gt.theta)
-       << "], \"final_odometry_error_m\": " << number(std::hypot(odom_in_map.x - gt.x, odom_in_map.y - gt.y))
-       << ", \"total_wall_s\": " << number(total_wall, "%.4f") << ", \"out\": " << jsonString(args.out)
-       << ", \"topics\": {" << topics.str() << "}}";
+  wheelchair_hw::JsonObject line;
+  line.add("sim_s", result.sim_s, "%.2f")
+      .add("wall_s", result.wall_s, "%.4f")
+      .add("rtf", rtf, "%.1f")
+      .add("scans", result.scans)
+      .add("collisions", result.collisions)
+      .add("ticks", result.ticks)
+      .add("finished", result.finished)
+      .add("world", setup->worldFile())
+      .add("circuit", circuit.name())
+      .add("sensors", static_cast<uint64_t>(setup->sensors().size()))
+      .add("seed", static_cast<uint64_t>(args.setup.seed))
+      .add("noise", args.setup.noise)
+      .add("start", std::vector<double>{setup->start().x, setup->start().y, setup->start().theta})
+      .add("start_from", setup->startSource())
+      .add("final_ground_truth", std::vector<double>{gt.x, gt.y, gt.theta})
+      .add("final_odometry_error_m", std::hypot(odom_in_map.x - gt.x, odom_in_map.y - gt.y))
+      .add("total_wall_s", total_wall, "%.4f")
+      .add("out", args.out)
+      .addRaw("topics", topics.str());
   wheelchair_hw::AtomicFile::write(dir + "summary.json", line.str() + "\n");
   std::cout << line.str() << std::endl;
   return 0;

@@ -20,6 +20,7 @@
 #include <vector>
 
 #include "wheelchair_hw/config_error.h"
+#include "wheelchair_hw/json_object.h"
 #include "wheelchair_sim/random.h"
 #include "wheelchair_sim/ray_caster.h"
 #include "wheelchair_sim/world_loader.h"
@@ -235,13 +236,22 @@ int main(int argc, char** argv) {
                 coarse.only_ours, coarse.only_mrpt);
     std::printf("raycast: %d poses x %d beams, %d rounds; ours %.1f Mrays/s, MRPT %.1f Mrays/s (medians)\n", poses,
                 beams, rounds, rays / median(ours_s) / 1e6, rays / median(mrpt_s) / 1e6);
-    std::printf("{\"rtf\": %.1f, \"raycast_ratio_vs_mrpt\": %.2f, \"max_range_diff_m\": %.4f, \"peak_rss_mb\": %.1f, "
-                "\"world\": \"%s\", \"ours_mrays_per_s\": %.2f, \"mrpt_mrays_per_s\": %.2f, \"beams_compared\": %ld, "
-                "\"range_diff_p999_m\": %.4f, \"beams_beyond_one_cell\": %ld, \"ours_vs_exact_on_those_m\": %.4f, "
-                "\"cell_m\": %.3f, \"checksum\": %.1f}\n",
-                rtf, ratio, coarse.max_diff, rss, world_name.c_str(), rays / median(ours_s) / 1e6,
-                rays / median(mrpt_s) / 1e6, coarse.both, quantile(0.999), coarse.beyond_cell,
-                coarse.ours_exact_error, grid.resolution(), sink);
+    std::cout << wheelchair_hw::JsonObject()
+                     .add("rtf", rtf, "%.1f")
+                     .add("raycast_ratio_vs_mrpt", ratio, "%.2f")
+                     .add("max_range_diff_m", coarse.max_diff, "%.4f")
+                     .add("peak_rss_mb", rss, "%.1f")
+                     .add("world", world_name)
+                     .add("ours_mrays_per_s", rays / median(ours_s) / 1e6, "%.2f")
+                     .add("mrpt_mrays_per_s", rays / median(mrpt_s) / 1e6, "%.2f")
+                     .add("beams_compared", static_cast<int64_t>(coarse.both))
+                     .add("range_diff_p999_m", quantile(0.999), "%.4f")
+                     .add("beams_beyond_one_cell", static_cast<int64_t>(coarse.beyond_cell))
+                     .add("ours_vs_exact_on_those_m", coarse.ours_exact_error, "%.4f")
+                     .add("cell_m", grid.resolution(), "%.3f")
+                     .add("checksum", sink, "%.1f")
+                     .str()
+              << std::endl;
   } catch (const wheelchair_hw::ConfigError& e) {
     std::cerr << "sim_bench: " << e.what() << "\n";
     return 2;

@@ -11,6 +11,7 @@
 #include <vector>
 
 #include "wheelchair_hw/config_error.h"
+#include "wheelchair_hw/json_object.h"
 #include "wheelchair_hw/sensor_config.h"
 #include "wheelchair_sim/circuit.h"
 #include "wheelchair_sim/circuit_runner.h"
@@ -93,10 +94,19 @@ int main(int argc, char** argv) {
     std::sort(rtfs.begin(), rtfs.end());
     struct rusage usage;
     getrusage(RUSAGE_SELF, &usage);
-    std::printf("{\"rtf\": %.1f, \"rtf_min\": %.1f, \"rtf_max\": %.1f, \"runs\": %d, \"sim_s\": %.2f, "
-                "\"wall_s\": %.4f, \"scans\": %llu, \"collisions\": %d, \"peak_rss_mb\": %.1f, \"checksum\": %.3f}\n",
-                rtfs[rtfs.size() / 2], rtfs.front(), rtfs.back(), repeats, last.sim_s, last.wall_s,
-                static_cast<unsigned long long>(last.scans), last.collisions, usage.ru_maxrss / 1024.0, checksum);
+    std::cout << wheelchair_hw::JsonObject()
+                     .add("rtf", rtfs[rtfs.size() / 2], "%.1f")
+                     .add("rtf_min", rtfs.front(), "%.1f")
+                     .add("rtf_max", rtfs.back(), "%.1f")
+                     .add("runs", repeats)
+                     .add("sim_s", last.sim_s, "%.2f")
+                     .add("wall_s", last.wall_s, "%.4f")
+                     .add("scans", last.scans)
+                     .add("collisions", last.collisions)
+                     .add("peak_rss_mb", usage.ru_maxrss / 1024.0, "%.1f")
+                     .add("checksum", checksum, "%.3f")
+                     .str()
+              << std::endl;
   } catch (const wheelchair_hw::ConfigError& e) {
     std::cerr << "sim_rtf: " << e.what() << "\n";
     return 2;
