@@ -19,20 +19,20 @@ trap 'rm -f "$tmp"' EXIT
 } > "$tmp"
 
 bench() {
-  local title=$1 goal=$2
-  shift 2
+  local title=$1 goal=$2 notes=$3
+  shift 3
   echo "## $title" >> "$tmp"
   echo >> "$tmp"
   echo "Goal: $goal" >> "$tmp"
+  echo >> "$tmp"
+  echo "$notes" >> "$tmp"
   echo >> "$tmp"
   echo "Command: \`$*\`" >> "$tmp"
   echo >> "$tmp"
   echo '```' >> "$tmp"
   for i in $(seq "$runs"); do
     echo "== $title, run $i" >&2
-    local line
-    line=$("$@" | tee /dev/stderr | tail -n 1)
-    echo "$line" >> "$tmp"
+    "$@" | tee /dev/stderr >> "$tmp"
   done
   echo '```' >> "$tmp"
   echo >> "$tmp"
@@ -40,6 +40,12 @@ bench() {
 
 bench "Simulator (wheelchair_sim sim_bench)" \
   "rtf >= 2000 (small-room circuit, one 360-beam 20 m LiDAR at 10 Hz, one core); ray casting >= 2x MRPT's laserScanSimulator; peak RSS < 50 MB" \
+  "The rtf and peak RSS come from sim_rtf, a child process without ROS or MRPT, running the circuit
+nine times (median). The ray casting ratio is MRPT's time over ours for the same 400 poses x 360
+beams, median of 5 alternating rounds. Range agreement: ours is exact for a grid (checked against an
+analytic room and a 1/1000-cell march in the unit tests); MRPT marches in 0.8-cell steps, so at
+grazing angles it slips past cell corners: the beams that differ by more than a cell are counted
+with how far ours is from an exact march on those same beams (0 means MRPT is the one off)." \
   rosrun wheelchair_sim sim_bench
 
 mv "$tmp" "$out"

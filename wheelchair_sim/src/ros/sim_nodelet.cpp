@@ -247,6 +247,15 @@ void SimNodelet::stop() {
 }
 
 void SimNodelet::onCmdVel(const geometry_msgs::Twist::ConstPtr& msg) {
+  if (!std::isfinite(msg->linear.x) || !std::isfinite(msg->angular.z)) {
+    // A NaN or infinite command stops the chair rather than being clamped to full speed.
+    NODELET_WARN_THROTTLE(1.0, "cmd_vel with a non-finite velocity (%g, %g): stopping", msg->linear.x,
+                          msg->angular.z);
+    std::lock_guard<std::mutex> lock(cmd_mutex_);
+    cmd_ = {};
+    cmd_time_ = sim_time_.load();
+    return;
+  }
   std::lock_guard<std::mutex> lock(cmd_mutex_);
   cmd_.linear = msg->linear.x;
   cmd_.angular = msg->angular.z;
