@@ -10,6 +10,7 @@ add_compile_options(-Wall -Wextra)
 set(ROS_COMPONENTS roscpp sensor_msgs nav_msgs geometry_msgs tf2_msgs)
 find_package(catkin REQUIRED COMPONENTS ${ROS_COMPONENTS})
 find_package(yaml-cpp REQUIRED)
+find_package(PNG REQUIRED)
 
 # wheelchair_ros_conversions is deliberately not in LIBRARIES (nor the ROS
 # packages in CATKIN_DEPENDS): ${wheelchair_hw_LIBRARIES} is what every
@@ -32,8 +33,13 @@ add_library(wheelchair_model
   src/urdf_writer.cpp
   src/atomic_file.cpp
   src/json_object.cpp
+  src/occupancy_grid.cpp
+  src/image_file.cpp
+  src/map_file.cpp
+  src/map_picture.cpp
+  src/tum_file.cpp
 )
-target_link_libraries(wheelchair_model yaml-cpp)
+target_link_libraries(wheelchair_model yaml-cpp PNG::PNG)
 
 add_executable(write_urdf src/write_urdf_main.cpp)
 target_link_libraries(write_urdf wheelchair_model)

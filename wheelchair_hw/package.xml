@@ -11,6 +11,7 @@
 
   <buildtool_depend>catkin</buildtool_depend>
   <depend>yaml-cpp</depend>
+  <depend>libpng-dev</depend>
   <depend>roscpp</depend>
   <depend>sensor_msgs</depend>
   <depend>nav_msgs</depend>

@@ -9,7 +9,6 @@ set(ROS_COMPONENTS roscpp nodelet pluginlib rosbag roslib sensor_msgs nav_msgs g
   rosgraph_msgs tf2_ros tf2_msgs)
 find_package(catkin REQUIRED COMPONENTS wheelchair_hw ${ROS_COMPONENTS})
 find_package(octomap REQUIRED)
-find_package(PNG REQUIRED)
 find_package(ZLIB REQUIRED)
 
 # Worlds generated at build time (small room, radish logs) land here.
@@ -30,7 +29,7 @@ include_directories(include ${wheelchair_hw_INCLUDE_DIRS} ${OCTOMAP_INCLUDE_DIRS
 # ROS-free core: every src/*.cpp except the ROS skin (src/ros/) and tool mains.
 file(GLOB CORE_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/src/*.cpp)
 add_library(wheelchair_sim_core ${CORE_SOURCES})
-target_link_libraries(wheelchair_sim_core ${wheelchair_hw_LIBRARIES} ${OCTOMAP_LIBRARIES} PNG::PNG ZLIB::ZLIB)
+target_link_libraries(wheelchair_sim_core ${wheelchair_hw_LIBRARIES} ${OCTOMAP_LIBRARIES} ZLIB::ZLIB)
 target_compile_definitions(wheelchair_sim_core PRIVATE WHEELCHAIR_WORLDS_DIR="${WORLDS_OUTPUT_DIR}")
 
 install(TARGETS wheelchair_sim_core

@@ -24,7 +24,6 @@
   <depend>tf2_ros</depend>
   <depend>tf2_msgs</depend>
   <depend>octomap</depend>
-  <depend>libpng-dev</depend>
   <depend>zlib</depend>
   <test_depend>rostest</test_depend>
   <test_depend>rosunit</test_depend>

@@ -2,7 +2,7 @@
 
 namespace wheelchair_sim {
 
-GridWorld::GridWorld(std::string name, OccupancyGrid grid, const MapMetadata* metadata)
+GridWorld::GridWorld(std::string name, wheelchair_hw::OccupancyGrid grid, const wheelchair_hw::MapMetadata* metadata)
     : name_(std::move(name)), grid_(std::move(grid)), obstacles_(grid_) {
   if (metadata && metadata->has_start) {
     has_start_ = true;
@@ -11,8 +11,8 @@ GridWorld::GridWorld(std::string name, OccupancyGrid grid, const MapMetadata* me
 }
 
 GridWorld GridWorld::load(const std::string& yaml_path) {
-  MapMetadata meta;
-  OccupancyGrid grid = MapFile::load(yaml_path, &meta);
+  wheelchair_hw::MapMetadata meta;
+  wheelchair_hw::OccupancyGrid grid = wheelchair_hw::MapFile::load(yaml_path, &meta);
   std::string name = yaml_path.substr(yaml_path.find_last_of('/') + 1);
   if (name.size() > 5 && name.compare(name.size() - 5, 5, ".yaml") == 0) name.resize(name.size() - 5);
   return GridWorld(name, std::move(grid), &meta);

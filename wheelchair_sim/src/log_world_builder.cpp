@@ -205,7 +205,7 @@ LogWorldBuilder::Result LogWorldBuilder::build(const std::vector<CarmenLog::Scan
   });
 
   // Classify, then close the walls.
-  OccupancyGrid grid(w, h, res, origin_x, origin_y, OccupancyGrid::kUnknown);
+  wheelchair_hw::OccupancyGrid grid(w, h, res, origin_x, origin_y, wheelchair_hw::OccupancyGrid::kUnknown);
   std::vector<uint8_t> occupied(n, 0);
   for (std::size_t i = 0; i < n; ++i) {
     const double total = static_cast<double>(hits[i]) + misses[i];
@@ -214,17 +214,17 @@ LogWorldBuilder::Result LogWorldBuilder::build(const std::vector<CarmenLog::Scan
     if (hits[i] >= static_cast<uint32_t>(o.min_hits) && ratio >= o.occupied_ratio) {
       occupied[i] = 1;
     } else if (misses[i] > 0 && ratio < o.free_ratio) {
-      grid.cells()[i] = OccupancyGrid::kFree;
+      grid.cells()[i] = wheelchair_hw::OccupancyGrid::kFree;
     }
   }
   const std::vector<uint8_t> closed = close(occupied, w, h, o.closing_radius);
   for (std::size_t i = 0; i < n; ++i) {
     if (!closed[i]) continue;
-    grid.cells()[i] = OccupancyGrid::kOccupied;
+    grid.cells()[i] = wheelchair_hw::OccupancyGrid::kOccupied;
     ++result.occupied_cells;
     if (!occupied[i]) ++result.closed_cells;
   }
-  for (int8_t v : grid.cells()) result.free_cells += v == OccupancyGrid::kFree ? 1 : 0;
+  for (int8_t v : grid.cells()) result.free_cells += v == wheelchair_hw::OccupancyGrid::kFree ? 1 : 0;
 
   // Start: the first scan pose in a free cell with enough clearance.
   const ObstacleGrid obstacles(grid);
@@ -232,7 +232,7 @@ LogWorldBuilder::Result LogWorldBuilder::build(const std::vector<CarmenLog::Scan
   for (std::size_t k = 0; k < scans.size(); ++k) {
     const wheelchair_hw::Pose2D& p = scans[k].pose;
     int cx = 0, cy = 0;
-    if (!grid.cellOf(p.x, p.y, cx, cy) || grid.at(cx, cy) != OccupancyGrid::kFree) continue;
+    if (!grid.cellOf(p.x, p.y, cx, cy) || grid.at(cx, cy) != wheelchair_hw::OccupancyGrid::kFree) continue;
     const double clearance = obstacles.clearance(p.x, p.y);
     if (clearance > best) {
       best = clearance;

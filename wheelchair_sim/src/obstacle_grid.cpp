@@ -43,7 +43,7 @@ void distance1d(const double* f, int n, double* d, int* v, double* z) {
 }
 }  // namespace
 
-ObstacleGrid::ObstacleGrid(const OccupancyGrid& grid, int8_t threshold)
+ObstacleGrid::ObstacleGrid(const wheelchair_hw::OccupancyGrid& grid, int8_t threshold)
     : width_(grid.width()),
       height_(grid.height()),
       resolution_(grid.resolution()),

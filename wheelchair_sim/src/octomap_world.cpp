@@ -212,14 +212,14 @@ const ObstacleGrid& OctomapWorld::collisionGrid(double height) const {
   return *slot;
 }
 
-const OccupancyGrid& OctomapWorld::referenceMap() const {
+const wheelchair_hw::OccupancyGrid& OctomapWorld::referenceMap() const {
   const ObstacleGrid& obstacles = collisionGrid(2.0);
   std::lock_guard<std::mutex> lock(mutex_);
   if (!reference_) {
-    reference_ = std::make_unique<OccupancyGrid>(obstacles.width(), obstacles.height(), obstacles.resolution(),
-                                                 obstacles.originX(), obstacles.originY(), OccupancyGrid::kFree);
+    reference_ = std::make_unique<wheelchair_hw::OccupancyGrid>(obstacles.width(), obstacles.height(), obstacles.resolution(),
+                                                 obstacles.originX(), obstacles.originY(), wheelchair_hw::OccupancyGrid::kFree);
     for (std::size_t i = 0; i < obstacles.occupiedCells().size(); ++i) {
-      if (obstacles.occupiedCells()[i]) reference_->cells()[i] = OccupancyGrid::kOccupied;
+      if (obstacles.occupiedCells()[i]) reference_->cells()[i] = wheelchair_hw::OccupancyGrid::kOccupied;
     }
   }
   return *reference_;

@@ -11,7 +11,7 @@
 
 #include "wheelchair_hw/atomic_file.h"
 #include "wheelchair_hw/config_reader.h"
-#include "wheelchair_sim/map_file.h"
+#include "wheelchair_hw/map_file.h"
 
 namespace wheelchair_sim {
 
@@ -202,17 +202,17 @@ WorldDescription::Box WorldDescription::bounds() const {
   return {name, {{e.x.lo * res, e.y.lo * res, e.z.lo * res}}, {{e.x.hi * res, e.y.hi * res, e.z.hi * res}}};
 }
 
-OccupancyGrid WorldDescription::occupancyGrid(double max_height) const {
+wheelchair_hw::OccupancyGrid WorldDescription::occupancyGrid(double max_height) const {
   const Extent e = extentOf(*this);
-  OccupancyGrid grid(static_cast<int>(e.x.size()), static_cast<int>(e.y.size()), resolution, e.x.lo * resolution,
-                     e.y.lo * resolution, OccupancyGrid::kFree);
+  wheelchair_hw::OccupancyGrid grid(static_cast<int>(e.x.size()), static_cast<int>(e.y.size()), resolution, e.x.lo * resolution,
+                     e.y.lo * resolution, wheelchair_hw::OccupancyGrid::kFree);
   for (const Box& b : boxes) {
     if (!(b.min[2] < max_height)) continue;  // entirely above the height that counts
     const Range x = cellsOf(b.min[0], b.max[0], resolution);
     const Range y = cellsOf(b.min[1], b.max[1], resolution);
     for (long cy = y.lo; cy < y.hi; ++cy) {
       for (long cx = x.lo; cx < x.hi; ++cx) {
-        grid.set(static_cast<int>(cx - e.x.lo), static_cast<int>(cy - e.y.lo), OccupancyGrid::kOccupied);
+        grid.set(static_cast<int>(cx - e.x.lo), static_cast<int>(cy - e.y.lo), wheelchair_hw::OccupancyGrid::kOccupied);
       }
     }
   }
@@ -277,11 +277,11 @@ std::unique_ptr<octomap::OcTree> WorldDescription::octree() const {
   return tree;
 }
 
-void WorldDescription::writeMap(const OccupancyGrid& grid, const std::string& base_path) const {
-  MapMetadata extra;
+void WorldDescription::writeMap(const wheelchair_hw::OccupancyGrid& grid, const std::string& base_path) const {
+  wheelchair_hw::MapMetadata extra;
   extra.has_start = has_start;
   extra.start = start;
-  MapFile::save(grid, base_path, &extra);
+  wheelchair_hw::MapFile::save(grid, base_path, &extra);
 }
 
 void WorldDescription::writeOctomap(const octomap::OcTree& tree, const std::string& path) const {

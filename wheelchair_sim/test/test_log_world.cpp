@@ -17,7 +17,7 @@
 #include "wheelchair_hw/config_error.h"
 #include "wheelchair_sim/carmen_log.h"
 #include "wheelchair_sim/log_world_builder.h"
-#include "wheelchair_sim/map_file.h"
+#include "wheelchair_hw/map_file.h"
 #include "wheelchair_sim/obstacle_grid.h"
 #include "wheelchair_sim/ray_caster.h"
 
@@ -368,7 +368,7 @@ TEST(LogWorldBuilder, TracesTheWallsOfARoom) {
   writeGzip(path, roomLog());
   const CarmenLog log = CarmenLog::read(path);
   const LogWorldBuilder::Result r = LogWorldBuilder().build(log.scans());
-  const OccupancyGrid& g = r.grid;
+  const wheelchair_hw::OccupancyGrid& g = r.grid;
   EXPECT_EQ(r.scans_used, 25u);
   EXPECT_EQ(r.beams_hit, 25u * 180u);
   // The grid covers the room plus the 1 m margin.
@@ -392,16 +392,16 @@ TEST(LogWorldBuilder, TracesTheWallsOfARoom) {
     for (int cx = 0; cx < g.width(); ++cx) {
       const double d = wallDistance(cx, cy);
       const int8_t v = g.at(cx, cy);
-      if (v == OccupancyGrid::kOccupied) {
+      if (v == wheelchair_hw::OccupancyGrid::kOccupied) {
         ++occupied;
         EXPECT_LE(std::fabs(d), 1.0) << "occupied cell off the walls at " << g.centreX(cx) << ", " << g.centreY(cy);
       }
       if (d > 1.0) {
         ++interior;
-        interior_free += v == OccupancyGrid::kFree ? 1 : 0;
+        interior_free += v == wheelchair_hw::OccupancyGrid::kFree ? 1 : 0;
       }
       if (d < -1.0) {
-        EXPECT_EQ(v, OccupancyGrid::kUnknown) << "outside the room at " << cx << ", " << cy;
+        EXPECT_EQ(v, wheelchair_hw::OccupancyGrid::kUnknown) << "outside the room at " << cx << ", " << cy;
       }
     }
   }
@@ -413,7 +413,7 @@ TEST(LogWorldBuilder, TracesTheWallsOfARoom) {
     g.cellOf(x, y, cx, cy);
     for (int dy = -1; dy <= 1; ++dy) {
       for (int dx = -1; dx <= 1; ++dx) {
-        if (g.inside(cx + dx, cy + dy) && g.at(cx + dx, cy + dy) == OccupancyGrid::kOccupied) return true;
+        if (g.inside(cx + dx, cy + dy) && g.at(cx + dx, cy + dy) == wheelchair_hw::OccupancyGrid::kOccupied) return true;
       }
     }
     return false;
@@ -526,10 +526,10 @@ TEST(LogWorldBuilder, ClosingSealsSparselyHitWalls) {
   EXPECT_GT(leaks, 1000);
   // The closing filled the gaps without thickening the walls: every occupied
   // cell lies on a wall line.
-  const OccupancyGrid& g = with.grid;
+  const wheelchair_hw::OccupancyGrid& g = with.grid;
   for (int cy = 0; cy < g.height(); ++cy) {
     for (int cx = 0; cx < g.width(); ++cx) {
-      if (g.at(cx, cy) != OccupancyGrid::kOccupied) continue;
+      if (g.at(cx, cy) != wheelchair_hw::OccupancyGrid::kOccupied) continue;
       const double x = g.centreX(cx) - 0.025, y = g.centreY(cy) - 0.025;
       const double d = std::min(std::min(std::fabs(x), std::fabs(x - x1)), std::min(std::fabs(y), std::fabs(y - y1)));
       EXPECT_LT(d, 1e-6) << g.centreX(cx) << ", " << g.centreY(cy);
@@ -547,8 +547,8 @@ TEST(BuildWorld, WritesAMapAndRefusesBadInput) {
   EXPECT_NE(r.out.find("\"scans\": 25"), std::string::npos) << r.out;
   EXPECT_NE(r.out.find("\"wall_seconds\": "), std::string::npos) << r.out;
   EXPECT_EQ(std::count(r.out.begin(), r.out.end(), '\n'), 1) << r.out;
-  MapMetadata meta;
-  const OccupancyGrid g = MapFile::load(base + ".yaml", &meta);
+  wheelchair_hw::MapMetadata meta;
+  const wheelchair_hw::OccupancyGrid g = wheelchair_hw::MapFile::load(base + ".yaml", &meta);
   EXPECT_DOUBLE_EQ(g.resolution(), 0.1);
   EXPECT_GE(g.width() * 0.1, kRoomX1 + 2.0 - 1e-9);
   EXPECT_LE(g.width() * 0.1, kRoomX1 + 2.0 + 0.2 + 1e-9);
@@ -586,8 +586,8 @@ TEST(BuildWorld, WritesAMapAndRefusesBadInput) {
 
 TEST(RadishWorlds, IntelWorldLoadsWithAPlausibleSizeAndStart) {
   if (std::string(RADISH_INTEL_LOG).empty()) GTEST_SKIP() << "radish_corrected_logs dataset not present";
-  MapMetadata meta;
-  const OccupancyGrid g = MapFile::load(std::string(WORLDS_DIR) + "/intel.yaml", &meta);
+  wheelchair_hw::MapMetadata meta;
+  const wheelchair_hw::OccupancyGrid g = wheelchair_hw::MapFile::load(std::string(WORLDS_DIR) + "/intel.yaml", &meta);
   EXPECT_DOUBLE_EQ(g.resolution(), 0.05);
   // The building is about 29 m x 29 m; beams through its windows and the
   // 1 m margin make the map about 41 m x 38 m.
@@ -600,11 +600,11 @@ TEST(RadishWorlds, IntelWorldLoadsWithAPlausibleSizeAndStart) {
   std::size_t free = 0;
   for (int cy = 0; cy < g.height(); ++cy) {
     for (int cx = 0; cx < g.width(); ++cx) {
-      if (g.at(cx, cy) == OccupancyGrid::kOccupied) {
+      if (g.at(cx, cy) == wheelchair_hw::OccupancyGrid::kOccupied) {
         xs.push_back(cx);
         ys.push_back(cy);
       }
-      free += g.at(cx, cy) == OccupancyGrid::kFree ? 1 : 0;
+      free += g.at(cx, cy) == wheelchair_hw::OccupancyGrid::kFree ? 1 : 0;
     }
   }
   ASSERT_GT(xs.size(), 5000u);
@@ -626,7 +626,7 @@ TEST(RadishWorlds, IntelWorldLoadsWithAPlausibleSizeAndStart) {
   EXPECT_NEAR(meta.start.y, log.scans()[0].pose.y, 1e-6);
   int cx = 0, cy = 0;
   ASSERT_TRUE(g.cellOf(meta.start.x, meta.start.y, cx, cy));
-  EXPECT_EQ(g.at(cx, cy), OccupancyGrid::kFree);
+  EXPECT_EQ(g.at(cx, cy), wheelchair_hw::OccupancyGrid::kFree);
   const ObstacleGrid obstacles(g);
   EXPECT_GE(obstacles.clearance(meta.start.x, meta.start.y), 0.5);
   // From the start the simulated LiDAR sees walls all round.

@@ -4,9 +4,9 @@
 
 #include "wheelchair_hw/test_scratch_dir.h"
 #include "wheelchair_hw/config_error.h"
-#include "wheelchair_sim/gray_image.h"
+#include "wheelchair_hw/gray_image.h"
 #include "wheelchair_sim/grid_world.h"
-#include "wheelchair_sim/map_file.h"
+#include "wheelchair_hw/map_file.h"
 #include "wheelchair_sim/world_loader.h"
 
 using namespace wheelchair_sim;
@@ -23,7 +23,7 @@ void writeText(const std::string& path, const std::string& text) {
 // Expects loading to fail with a message containing every fragment.
 void expectLoadError(const std::string& yaml_path, std::initializer_list<const char*> fragments) {
   try {
-    MapFile::load(yaml_path);
+    wheelchair_hw::MapFile::load(yaml_path);
     FAIL() << "no error loading " << yaml_path;
   } catch (const ConfigError& e) {
     for (const char* f : fragments) EXPECT_NE(std::string(e.what()).find(f), std::string::npos) << e.what();
@@ -41,38 +41,38 @@ TEST(MapFile, LoadsMapServerTrinaryPgm) {
   writeText(dir + "/m.yaml",
             "image: m.pgm\nresolution: 0.5\norigin: [-1.0, 2.0, 0.0]\nnegate: 0\n"
             "occupied_thresh: 0.65\nfree_thresh: 0.196\nstart: [0.5, 2.5, 1.0]\n");
-  MapMetadata meta;
-  const OccupancyGrid g = MapFile::load(dir + "/m.yaml", &meta);
+  wheelchair_hw::MapMetadata meta;
+  const wheelchair_hw::OccupancyGrid g = wheelchair_hw::MapFile::load(dir + "/m.yaml", &meta);
   ASSERT_EQ(g.width(), 3);
   ASSERT_EQ(g.height(), 2);
   EXPECT_DOUBLE_EQ(g.resolution(), 0.5);
   EXPECT_DOUBLE_EQ(g.originX(), -1.0);
   // Image top row is the grid's highest row.
-  EXPECT_EQ(g.at(0, 1), OccupancyGrid::kOccupied);
-  EXPECT_EQ(g.at(1, 1), OccupancyGrid::kUnknown);
-  EXPECT_EQ(g.at(2, 1), OccupancyGrid::kFree);
-  EXPECT_EQ(g.at(2, 0), OccupancyGrid::kOccupied);
+  EXPECT_EQ(g.at(0, 1), wheelchair_hw::OccupancyGrid::kOccupied);
+  EXPECT_EQ(g.at(1, 1), wheelchair_hw::OccupancyGrid::kUnknown);
+  EXPECT_EQ(g.at(2, 1), wheelchair_hw::OccupancyGrid::kFree);
+  EXPECT_EQ(g.at(2, 0), wheelchair_hw::OccupancyGrid::kOccupied);
   EXPECT_TRUE(meta.has_start);
   EXPECT_DOUBLE_EQ(meta.start.theta, 1.0);
 
   // Negated, the same picture swaps free and occupied.
   writeText(dir + "/n.yaml", "image: m.pgm\nresolution: 0.5\norigin: [0, 0, 0]\nnegate: 1\n");
-  const OccupancyGrid n = MapFile::load(dir + "/n.yaml");
-  EXPECT_EQ(n.at(0, 1), OccupancyGrid::kFree);
-  EXPECT_EQ(n.at(2, 1), OccupancyGrid::kOccupied);
+  const wheelchair_hw::OccupancyGrid n = wheelchair_hw::MapFile::load(dir + "/n.yaml");
+  EXPECT_EQ(n.at(0, 1), wheelchair_hw::OccupancyGrid::kFree);
+  EXPECT_EQ(n.at(2, 1), wheelchair_hw::OccupancyGrid::kOccupied);
 }
 
 TEST(MapFile, AsciiPgmAndPngRoundTrip) {
   const std::string dir = tempDir();
   writeText(dir + "/a.pgm", "P2\n2 2\n15\n0 15\n15 0\n");
-  const GrayImage a = ImageFile::read(dir + "/a.pgm");
+  const wheelchair_hw::GrayImage a = wheelchair_hw::ImageFile::read(dir + "/a.pgm");
   ASSERT_EQ(a.pixels.size(), 4u);
   EXPECT_EQ(a.pixels[0], 0);
   EXPECT_EQ(a.pixels[1], 255);
 
   std::vector<uint8_t> rgb = {0, 0, 0, 255, 255, 255, 255, 255, 255, 0, 0, 0};
-  ImageFile::writeRgbPng(2, 2, rgb, dir + "/p.png");
-  const GrayImage p = ImageFile::read(dir + "/p.png");
+  wheelchair_hw::ImageFile::writeRgbPng(2, 2, rgb, dir + "/p.png");
+  const wheelchair_hw::GrayImage p = wheelchair_hw::ImageFile::read(dir + "/p.png");
   ASSERT_EQ(p.width, 2);
   EXPECT_EQ(p.pixels[0], 0);
   EXPECT_EQ(p.pixels[1], 255);
@@ -80,11 +80,11 @@ TEST(MapFile, AsciiPgmAndPngRoundTrip) {
 
 TEST(MapFile, SaveThenLoadKeepsTheGrid) {
   const std::string dir = tempDir();
-  OccupancyGrid g(4, 3, 0.05, 1.5, -2.25, OccupancyGrid::kFree);
-  g.set(0, 0, OccupancyGrid::kOccupied);
-  g.set(3, 2, OccupancyGrid::kUnknown);
-  MapFile::save(g, dir + "/saved");
-  const OccupancyGrid back = MapFile::load(dir + "/saved.yaml");
+  wheelchair_hw::OccupancyGrid g(4, 3, 0.05, 1.5, -2.25, wheelchair_hw::OccupancyGrid::kFree);
+  g.set(0, 0, wheelchair_hw::OccupancyGrid::kOccupied);
+  g.set(3, 2, wheelchair_hw::OccupancyGrid::kUnknown);
+  wheelchair_hw::MapFile::save(g, dir + "/saved");
+  const wheelchair_hw::OccupancyGrid back = wheelchair_hw::MapFile::load(dir + "/saved.yaml");
   ASSERT_EQ(back.width(), 4);
   EXPECT_DOUBLE_EQ(back.originY(), -2.25);
   EXPECT_EQ(back.cells(), g.cells());

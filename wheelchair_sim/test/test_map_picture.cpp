@@ -10,8 +10,8 @@
 #include "wheelchair_hw/test_scratch_dir.h"
 #include "wheelchair_hw/sensor_config.h"
 #include "wheelchair_sim/grid_world.h"
-#include "wheelchair_sim/map_file.h"
-#include "wheelchair_sim/map_picture.h"
+#include "wheelchair_hw/map_file.h"
+#include "wheelchair_hw/map_picture.h"
 #include "wheelchair_sim/simulation_setup.h"
 
 using namespace wheelchair_sim;
@@ -19,34 +19,34 @@ using wheelchair_hw::Pose2D;
 
 namespace {
 // 10 x 5 m at 0.1 m: free inside, a wall round the edge, an unknown strip at the top-left.
-OccupancyGrid room() {
-  OccupancyGrid g(100, 50, 0.1, -5.0, -2.5, OccupancyGrid::kFree);
+wheelchair_hw::OccupancyGrid room() {
+  wheelchair_hw::OccupancyGrid g(100, 50, 0.1, -5.0, -2.5, wheelchair_hw::OccupancyGrid::kFree);
   for (int x = 0; x < 100; ++x) {
-    g.set(x, 0, OccupancyGrid::kOccupied);
-    g.set(x, 49, OccupancyGrid::kOccupied);
+    g.set(x, 0, wheelchair_hw::OccupancyGrid::kOccupied);
+    g.set(x, 49, wheelchair_hw::OccupancyGrid::kOccupied);
   }
   for (int y = 0; y < 50; ++y) {
-    g.set(0, y, OccupancyGrid::kOccupied);
-    g.set(99, y, OccupancyGrid::kOccupied);
+    g.set(0, y, wheelchair_hw::OccupancyGrid::kOccupied);
+    g.set(99, y, wheelchair_hw::OccupancyGrid::kOccupied);
   }
-  for (int x = 1; x < 20; ++x) g.set(x, 45, OccupancyGrid::kUnknown);
+  for (int x = 1; x < 20; ++x) g.set(x, 45, wheelchair_hw::OccupancyGrid::kUnknown);
   return g;
 }
 
-bool same(MapPicture::Colour a, MapPicture::Colour b) { return a.r == b.r && a.g == b.g && a.b == b.b; }
+bool same(wheelchair_hw::MapPicture::Colour a, wheelchair_hw::MapPicture::Colour b) { return a.r == b.r && a.g == b.g && a.b == b.b; }
 
 std::string tempDir() { return wheelchair_hw::testing::scratchDir(); }
 }  // namespace
 
 TEST(MapPicture, ScalesTheLongerSideToMaxPixels) {
-  MapPicture::Options o;
+  wheelchair_hw::MapPicture::Options o;
   o.max_pixels = 400;
-  const MapPicture up(room(), o);
+  const wheelchair_hw::MapPicture up(room(), o);
   EXPECT_EQ(up.width(), 400);
   EXPECT_EQ(up.height(), 200);
   EXPECT_DOUBLE_EQ(up.scale(), 40.0);  // 4 pixels per 0.1 m cell
   o.max_pixels = 50;
-  const MapPicture down(room(), o);
+  const wheelchair_hw::MapPicture down(room(), o);
   EXPECT_EQ(down.width(), 50);
   EXPECT_EQ(down.height(), 25);
   // Shrunk 2:1, the one-cell walls are still black all round.
@@ -58,13 +58,13 @@ TEST(MapPicture, ScalesTheLongerSideToMaxPixels) {
 }
 
 TEST(MapPicture, ShowsFreeOccupiedUnknownWithNorthUp) {
-  MapPicture::Options o;
+  wheelchair_hw::MapPicture::Options o;
   o.max_pixels = 100;
-  const MapPicture p(room(), o);
+  const wheelchair_hw::MapPicture p(room(), o);
   EXPECT_TRUE(same(p.pixel(50, 25), {255, 255, 255}));
   EXPECT_TRUE(same(p.pixel(0, 25), {0, 0, 0}));
   // Row 45 of the grid (high y) is near the top of the picture: picture row 49 - 45 = 4.
-  const MapPicture::Colour unknown = p.pixel(10, 4);
+  const wheelchair_hw::MapPicture::Colour unknown = p.pixel(10, 4);
   EXPECT_EQ(unknown.r, unknown.g);
   EXPECT_GT(unknown.r, 100);
   EXPECT_LT(unknown.r, 255);
@@ -76,28 +76,28 @@ TEST(MapPicture, ShowsFreeOccupiedUnknownWithNorthUp) {
 }
 
 TEST(MapPicture, DrawsPathsChairAndFieldOfView) {
-  MapPicture::Options o;
+  wheelchair_hw::MapPicture::Options o;
   o.max_pixels = 200;  // 20 pixels per metre
   o.line_width = 1;
   o.fov_radius = 1.0;
-  MapPicture p(room(), o);
-  p.drawPath(std::vector<Pose2D>{{-4.0, 0.0, 0.0}, {4.0, 0.0, 0.0}}, MapPicture::kGroundTruth);
+  wheelchair_hw::MapPicture p(room(), o);
+  p.drawPath(std::vector<Pose2D>{{-4.0, 0.0, 0.0}, {4.0, 0.0, 0.0}}, wheelchair_hw::MapPicture::kGroundTruth);
   double px, py;
   p.toPixel(0.0, 0.0, px, py);
-  EXPECT_TRUE(same(p.pixel(static_cast<int>(px), static_cast<int>(py)), MapPicture::kGroundTruth));
+  EXPECT_TRUE(same(p.pixel(static_cast<int>(px), static_cast<int>(py)), wheelchair_hw::MapPicture::kGroundTruth));
   // A path far outside the map is clipped, not drawn for ever.
-  p.drawPath(std::vector<Pose2D>{{-1e9, 1e9, 0.0}, {1e9, -1e9, 0.0}}, MapPicture::kOdometry);
+  p.drawPath(std::vector<Pose2D>{{-1e9, 1e9, 0.0}, {1e9, -1e9, 0.0}}, wheelchair_hw::MapPicture::kOdometry);
 
   const wheelchair_hw::WheelchairModel model;
   const Pose2D chair(2.0, 1.0, M_PI / 2);  // facing +y: up in the picture
   auto sensors = wheelchair_hw::SensorConfig::defaults(model);
-  MapPicture q(room(), o);
-  q.drawSensors(chair, sensors, MapPicture::kFieldOfView);
-  q.drawChair(chair, model.footprint, MapPicture::kChair);
+  wheelchair_hw::MapPicture q(room(), o);
+  q.drawSensors(chair, sensors, wheelchair_hw::MapPicture::kFieldOfView);
+  q.drawChair(chair, model.footprint, wheelchair_hw::MapPicture::kChair);
   // In front of the chair (up): tinted by the wedge; behind the sensor (below it, outside the 180 deg): not.
   const Pose2D sensor = chair * sensors[0].pose();
   q.toPixel(sensor.x, sensor.y + 0.5, px, py);
-  const MapPicture::Colour ahead = q.pixel(static_cast<int>(px), static_cast<int>(py));
+  const wheelchair_hw::MapPicture::Colour ahead = q.pixel(static_cast<int>(px), static_cast<int>(py));
   EXPECT_FALSE(same(ahead, {255, 255, 255}));
   EXPECT_GT(ahead.r, ahead.b);
   q.toPixel(sensor.x + 0.5, sensor.y - 0.9, px, py);
@@ -105,7 +105,7 @@ TEST(MapPicture, DrawsPathsChairAndFieldOfView) {
   // The footprint's back edge, 0.5 m behind base_link.
   q.toPixel(chair.x, chair.y - 0.5, px, py);
   bool chair_drawn = false;
-  for (int dy = -1; dy <= 1; ++dy) chair_drawn |= same(q.pixel(static_cast<int>(px), static_cast<int>(py) + dy), MapPicture::kChair);
+  for (int dy = -1; dy <= 1; ++dy) chair_drawn |= same(q.pixel(static_cast<int>(px), static_cast<int>(py) + dy), wheelchair_hw::MapPicture::kChair);
   EXPECT_TRUE(chair_drawn);
 
   const std::string path = tempDir() + "/p.png";
@@ -117,19 +117,19 @@ TEST(MapPicture, DrawsPathsChairAndFieldOfView) {
 }
 
 TEST(MapPicture, RejectsBadOptions) {
-  MapPicture::Options o;
+  wheelchair_hw::MapPicture::Options o;
   o.max_pixels = 0;
-  EXPECT_THROW(MapPicture(room(), o), std::invalid_argument);
-  EXPECT_THROW(MapPicture{OccupancyGrid()}, std::invalid_argument);
+  EXPECT_THROW(wheelchair_hw::MapPicture(room(), o), std::invalid_argument);
+  EXPECT_THROW(wheelchair_hw::MapPicture{wheelchair_hw::OccupancyGrid()}, std::invalid_argument);
 }
 
 TEST(SimulationSetup, StartComesFromOptionCircuitOrWorld) {
   const std::string dir = tempDir();
-  OccupancyGrid g = room();
-  MapMetadata meta;
+  wheelchair_hw::OccupancyGrid g = room();
+  wheelchair_hw::MapMetadata meta;
   meta.has_start = true;
   meta.start = {-3.0, 0.0, 0.0};
-  MapFile::save(g, dir + "/room", &meta);
+  wheelchair_hw::MapFile::save(g, dir + "/room", &meta);
   SimulationSetup::Options o;
   o.world = dir + "/room.yaml";
   {
@@ -160,8 +160,8 @@ TEST(SimulationSetup, StartComesFromOptionCircuitOrWorld) {
 
 TEST(SimulationSetup, BadInputIsAConfigErrorNamingTheOption) {
   const std::string dir = tempDir();
-  OccupancyGrid g = room();
-  MapFile::save(g, dir + "/room", nullptr);  // no start
+  wheelchair_hw::OccupancyGrid g = room();
+  wheelchair_hw::MapFile::save(g, dir + "/room", nullptr);  // no start
   SimulationSetup::Options o;
   o.world = dir + "/room.yaml";
   o.key_prefix = "~";

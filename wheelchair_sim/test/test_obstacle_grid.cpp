@@ -32,7 +32,7 @@ TEST(ObstacleGrid, EmptyGridIsInfinitelyFar) {
 }
 
 TEST(ObstacleGrid, ThresholdsAnOccupancyGrid) {
-  wheelchair_sim::OccupancyGrid grid(3, 1, 1.0, 0.0, 0.0);
+  wheelchair_hw::OccupancyGrid grid(3, 1, 1.0, 0.0, 0.0);
   grid.set(0, 0, 100);
   grid.set(1, 0, 49);
   grid.set(2, 0, -1);

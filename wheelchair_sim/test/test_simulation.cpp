@@ -24,14 +24,14 @@ namespace {
 // The dissertation's small room: interior x in [-10, 10], y in [-4, 4], walls 0.1 m.
 std::shared_ptr<World> smallRoom() {
   const double res = 0.05;
-  OccupancyGrid g(424, 168, res, -10.6, -4.2, OccupancyGrid::kFree);
+  wheelchair_hw::OccupancyGrid g(424, 168, res, -10.6, -4.2, wheelchair_hw::OccupancyGrid::kFree);
   for (int cy = 0; cy < g.height(); ++cy) {
     for (int cx = 0; cx < g.width(); ++cx) {
       const double x = g.centreX(cx), y = g.centreY(cy);
       const bool inside = std::fabs(x) < 10.0 && std::fabs(y) < 4.0;
       const bool wall = !inside && std::fabs(x) < 10.1 && std::fabs(y) < 4.1;
-      if (wall) g.set(cx, cy, OccupancyGrid::kOccupied);
-      if (!inside && !wall) g.set(cx, cy, OccupancyGrid::kUnknown);
+      if (wall) g.set(cx, cy, wheelchair_hw::OccupancyGrid::kOccupied);
+      if (!inside && !wall) g.set(cx, cy, wheelchair_hw::OccupancyGrid::kUnknown);
     }
   }
   return std::make_shared<GridWorld>("test_room", g);

@@ -20,7 +20,7 @@
 
 using wheelchair_hw::ConfigError;
 using wheelchair_sim::ObstacleGrid;
-using wheelchair_sim::OccupancyGrid;
+using wheelchair_hw::OccupancyGrid;
 using wheelchair_sim::OctomapWorld;
 using wheelchair_sim::RayCaster;
 using wheelchair_sim::WorldDescription;
@@ -186,19 +186,19 @@ TEST(WorldDescription, CollisionGridOfATallChairHoldsTheTableTop) {
 
 TEST(WorldDescription, TwoDimensionalMapCountsSolidsBelowItsHeight) {
   const WorldDescription d = roomWithTable();
-  const OccupancyGrid high = d.occupancyGrid(1.0);
-  const OccupancyGrid low = d.occupancyGrid(0.5);
+  const wheelchair_hw::OccupancyGrid high = d.occupancyGrid(1.0);
+  const wheelchair_hw::OccupancyGrid low = d.occupancyGrid(0.5);
   EXPECT_EQ(high.width(), 84);
   EXPECT_EQ(high.height(), 84);
   EXPECT_NEAR(high.originX(), -2.1, 1e-9);
   int cx = 0, cy = 0;
   ASSERT_TRUE(high.cellOf(0.0, 0.0, cx, cy));
-  EXPECT_EQ(high.at(cx, cy), OccupancyGrid::kOccupied);
-  EXPECT_EQ(low.at(cx, cy), OccupancyGrid::kFree);
+  EXPECT_EQ(high.at(cx, cy), wheelchair_hw::OccupancyGrid::kOccupied);
+  EXPECT_EQ(low.at(cx, cy), wheelchair_hw::OccupancyGrid::kFree);
   ASSERT_TRUE(low.cellOf(0.475, 0.275, cx, cy));
-  EXPECT_EQ(low.at(cx, cy), OccupancyGrid::kOccupied);
+  EXPECT_EQ(low.at(cx, cy), wheelchair_hw::OccupancyGrid::kOccupied);
   // Nothing is unknown inside the bounds.
-  for (const int8_t v : high.cells()) EXPECT_NE(v, OccupancyGrid::kUnknown);
+  for (const int8_t v : high.cells()) EXPECT_NE(v, wheelchair_hw::OccupancyGrid::kUnknown);
 }
 
 TEST(WorldDescription, OctomapIsCompleteAndRoundTrips) {
@@ -239,7 +239,7 @@ TEST(SmallRoom, GeneratedMapIsTheTwentyByEightRoom) {
   const auto world = WorldLoader::load("small_room");
   EXPECT_EQ(WorldLoader::resolve("small_room"), std::string(WORLDS_DIR) + "/small_room.yaml");
   EXPECT_EQ(world->name(), "small_room");
-  const OccupancyGrid& map = world->referenceMap();
+  const wheelchair_hw::OccupancyGrid& map = world->referenceMap();
   const double res = map.resolution();
   EXPECT_DOUBLE_EQ(res, 0.05);
   // 20 x 8 m inside, 0.1 m walls outside it.
@@ -251,8 +251,8 @@ TEST(SmallRoom, GeneratedMapIsTheTwentyByEightRoom) {
   for (int cy = 0; cy < map.height(); ++cy) {
     for (int cx = 0; cx < map.width(); ++cx) {
       const bool inside = std::fabs(map.centreX(cx)) < 10.0 && std::fabs(map.centreY(cy)) < 4.0;
-      EXPECT_EQ(map.at(cx, cy), inside ? OccupancyGrid::kFree : OccupancyGrid::kOccupied) << cx << ", " << cy;
-      free_cells += map.at(cx, cy) == OccupancyGrid::kFree;
+      EXPECT_EQ(map.at(cx, cy), inside ? wheelchair_hw::OccupancyGrid::kFree : wheelchair_hw::OccupancyGrid::kOccupied) << cx << ", " << cy;
+      free_cells += map.at(cx, cy) == wheelchair_hw::OccupancyGrid::kFree;
     }
   }
   EXPECT_EQ(free_cells, 400 * 160);

@@ -22,7 +22,7 @@
 #include "wheelchair_hw/json_object.h"
 #include "wheelchair_sim/carmen_log.h"
 #include "wheelchair_sim/log_world_builder.h"
-#include "wheelchair_sim/map_file.h"
+#include "wheelchair_hw/map_file.h"
 
 namespace {
 
@@ -122,11 +122,11 @@ int main(int argc, char** argv) {
     return kBadInput;
   }
 
-  wheelchair_sim::MapMetadata meta;
+  wheelchair_hw::MapMetadata meta;
   meta.has_start = true;
   meta.start = world.start;
   try {
-    wheelchair_sim::MapFile::save(world.grid, out_base, &meta);
+    wheelchair_hw::MapFile::save(world.grid, out_base, &meta);
   } catch (const std::exception& e) {
     std::cerr << "build_world: " << e.what() << "\n";
     return kOutputError;

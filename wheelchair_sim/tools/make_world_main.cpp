@@ -71,7 +71,7 @@ int main(int argc, char** argv) {
     const auto t0 = std::chrono::steady_clock::now();
     const auto world = wheelchair_sim::WorldDescription::load(description_file);
     if (!isDirectory(out_dir)) throw wheelchair_hw::ConfigError(out_dir, "--out-dir", "no such directory");
-    wheelchair_sim::OccupancyGrid grid;
+    wheelchair_hw::OccupancyGrid grid;
     std::unique_ptr<octomap::OcTree> tree;
     if (want_2d) grid = world.occupancyGrid(map_height);
     if (want_3d) tree = world.octree();

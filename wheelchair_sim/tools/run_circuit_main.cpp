@@ -38,9 +38,9 @@
 #include "wheelchair_hw/stamped_pose.h"
 #include "wheelchair_hw/urdf_writer.h"
 #include "wheelchair_sim/circuit_runner.h"
-#include "wheelchair_sim/map_picture.h"
+#include "wheelchair_hw/map_picture.h"
 #include "wheelchair_sim/simulation_setup.h"
-#include "wheelchair_sim/tum_file.h"
+#include "wheelchair_hw/tum_file.h"
 
 namespace {
 
@@ -267,21 +267,21 @@ int run(const Arguments& args) {
   // 3. The other files, each atomically, then the bag under its final name,
   // then the summary last.
   try {
-    wheelchair_sim::TumFile::write(dir + "ground_truth.tum", rec->groundTruth());
-    wheelchair_sim::TumFile::write(dir + "odometry.tum", rec->odometry());
+    wheelchair_hw::TumFile::write(dir + "ground_truth.tum", rec->groundTruth());
+    wheelchair_hw::TumFile::write(dir + "odometry.tum", rec->odometry());
     wheelchair_hw::AtomicFile::write(dir + "sensors.yaml", wheelchair_hw::SensorConfig::toYaml(setup->sensors()));
     wheelchair_hw::AtomicFile::write(dir + "robot_description.urdf",
                                      wheelchair_hw::UrdfWriter::write(setup->model(), setup->sensors()));
     if (args.plot) {
-      wheelchair_sim::MapPicture picture(setup->world()->referenceMap());
+      wheelchair_hw::MapPicture picture(setup->world()->referenceMap());
       // Odometry drawn in the map frame: the odom frame starts at the start pose.
       std::vector<wheelchair_hw::Pose2D> odom_in_map;
       odom_in_map.reserve(rec->odometry().size());
       for (const StampedPose& p : rec->odometry()) odom_in_map.push_back(setup->start() * p.pose);
-      picture.drawPath(odom_in_map, wheelchair_sim::MapPicture::kOdometry);
-      picture.drawPath(rec->groundTruth(), wheelchair_sim::MapPicture::kGroundTruth);
-      picture.drawSensors(setup->start(), setup->sensors(), wheelchair_sim::MapPicture::kFieldOfView);
-      picture.drawChair(setup->start(), setup->model().footprint, wheelchair_sim::MapPicture::kChair);
+      picture.drawPath(odom_in_map, wheelchair_hw::MapPicture::kOdometry);
+      picture.drawPath(rec->groundTruth(), wheelchair_hw::MapPicture::kGroundTruth);
+      picture.drawSensors(setup->start(), setup->sensors(), wheelchair_hw::MapPicture::kFieldOfView);
+      picture.drawChair(setup->start(), setup->model().footprint, wheelchair_hw::MapPicture::kChair);
       picture.write(dir + "circuit.png");
     }
     if (std::rename(bag_tmp.c_str(), (dir + "run.bag").c_str()) != 0) {

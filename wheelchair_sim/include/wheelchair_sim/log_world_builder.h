@@ -6,7 +6,7 @@
 
 #include "wheelchair_hw/pose2d.h"
 #include "wheelchair_sim/carmen_log.h"
-#include "wheelchair_sim/occupancy_grid.h"
+#include "wheelchair_hw/occupancy_grid.h"
 
 namespace wheelchair_sim {
 
@@ -70,7 +70,7 @@ class LogWorldBuilder {
   };
 
   struct Result {
-    OccupancyGrid grid;
+    wheelchair_hw::OccupancyGrid grid;
     // Start pose: the first scan pose with start_clearance in the finished
     // grid, else the free one with the most clearance (has_start is false
     // when no scan pose lies in a free cell).

@@ -3,7 +3,7 @@
 #include <cstdint>
 #include <vector>
 
-#include "wheelchair_sim/occupancy_grid.h"
+#include "wheelchair_hw/occupancy_grid.h"
 
 namespace wheelchair_sim {
 
@@ -13,7 +13,7 @@ class ObstacleGrid {
  public:
   ObstacleGrid() = default;
   // Cells with value >= threshold are obstacles.
-  explicit ObstacleGrid(const OccupancyGrid& grid, int8_t threshold = 50);
+  explicit ObstacleGrid(const wheelchair_hw::OccupancyGrid& grid, int8_t threshold = 50);
   ObstacleGrid(int width, int height, double resolution, double origin_x, double origin_y,
                std::vector<uint8_t> occupied);
 

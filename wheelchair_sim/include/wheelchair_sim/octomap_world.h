@@ -29,7 +29,7 @@ class OctomapWorld : public World {
   std::string name() const override { return name_; }
   const ObstacleGrid& sliceAt(double z) const override;
   const ObstacleGrid& collisionGrid(double height) const override;
-  const OccupancyGrid& referenceMap() const override;
+  const wheelchair_hw::OccupancyGrid& referenceMap() const override;
   bool defaultStart(wheelchair_hw::Pose2D& start) const override;
 
  private:
@@ -40,7 +40,7 @@ class OctomapWorld : public World {
   mutable std::mutex mutex_;
   mutable std::map<long, std::unique_ptr<ObstacleGrid>> slices_;
   mutable std::map<long, std::unique_ptr<ObstacleGrid>> collision_;
-  mutable std::unique_ptr<OccupancyGrid> reference_;
+  mutable std::unique_ptr<wheelchair_hw::OccupancyGrid> reference_;
 };
 
 }  // namespace wheelchair_sim

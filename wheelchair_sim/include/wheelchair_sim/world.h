@@ -4,7 +4,7 @@
 
 #include "wheelchair_hw/pose2d.h"
 #include "wheelchair_sim/obstacle_grid.h"
-#include "wheelchair_sim/occupancy_grid.h"
+#include "wheelchair_hw/occupancy_grid.h"
 
 namespace wheelchair_sim {
 
@@ -19,7 +19,7 @@ class World {
   // Obstacles the chair's footprint hits when it is `height` tall.
   virtual const ObstacleGrid& collisionGrid(double height) const = 0;
   // The map a user would see (for pictures and as SLAM reference).
-  virtual const OccupancyGrid& referenceMap() const = 0;
+  virtual const wheelchair_hw::OccupancyGrid& referenceMap() const = 0;
   // A start pose stated by the world file, if any.
   virtual bool defaultStart(wheelchair_hw::Pose2D& start) const = 0;
 };

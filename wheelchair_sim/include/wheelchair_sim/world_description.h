@@ -6,7 +6,7 @@
 #include <vector>
 
 #include "wheelchair_hw/pose2d.h"
-#include "wheelchair_sim/occupancy_grid.h"
+#include "wheelchair_hw/occupancy_grid.h"
 
 namespace octomap {
 class OcTree;
@@ -71,13 +71,13 @@ struct WorldDescription {
 
   // The 2D map: inside bounds(), a cell is occupied when a solid overlaps it
   // anywhere between the floor and max_height, free otherwise.
-  OccupancyGrid occupancyGrid(double max_height = kDefaultMapHeight) const;
+  wheelchair_hw::OccupancyGrid occupancyGrid(double max_height = kDefaultMapHeight) const;
   // The 3D map at `resolution`: occupied voxels for the solids, free voxels
   // for the rest of bounds(), so nothing inside the world is unknown.
   std::unique_ptr<octomap::OcTree> octree() const;
 
   // Writes "<base_path>.yaml" and "<base_path>.pgm" (with the start, if any).
-  void writeMap(const OccupancyGrid& grid, const std::string& base_path) const;
+  void writeMap(const wheelchair_hw::OccupancyGrid& grid, const std::string& base_path) const;
   // Writes a binary OctoMap (.bt) atomically (temporary file, then rename).
   // The header carries the start as a comment line "# wheelchair_sim start: x y yaw".
   void writeOctomap(const octomap::OcTree& tree, const std::string& path) const;

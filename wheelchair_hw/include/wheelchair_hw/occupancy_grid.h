@@ -4,7 +4,7 @@
 #include <cstdint>
 #include <vector>
 
-namespace wheelchair_sim {
+namespace wheelchair_hw {
 
 // A 2D occupancy grid with nav_msgs/OccupancyGrid conventions: row-major,
 // row 0 at the lowest y, cell (0, 0) has its lower-left corner at the origin;
@@ -53,4 +53,4 @@ class OccupancyGrid {
   std::vector<int8_t> cells_;
 };
 
-}  // namespace wheelchair_sim
+}  // namespace wheelchair_hw

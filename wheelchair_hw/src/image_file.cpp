@@ -1,4 +1,4 @@
-#include "wheelchair_sim/gray_image.h"
+#include "wheelchair_hw/gray_image.h"
 
 #include <png.h>
 
@@ -11,7 +11,7 @@
 #include "wheelchair_hw/atomic_file.h"
 #include "wheelchair_hw/config_error.h"
 
-namespace wheelchair_sim {
+namespace wheelchair_hw {
 
 using wheelchair_hw::ConfigError;
 
@@ -189,4 +189,4 @@ void ImageFile::writeRgbPng(int width, int height, const std::vector<uint8_t>& r
   wheelchair_hw::AtomicFile::write(path, out);
 }
 
-}  // namespace wheelchair_sim
+}  // namespace wheelchair_hw

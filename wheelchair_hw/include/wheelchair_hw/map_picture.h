@@ -8,9 +8,9 @@
 #include "wheelchair_hw/pose2d.h"
 #include "wheelchair_hw/sensor_mount.h"
 #include "wheelchair_hw/stamped_pose.h"
-#include "wheelchair_sim/occupancy_grid.h"
+#include "wheelchair_hw/occupancy_grid.h"
 
-namespace wheelchair_sim {
+namespace wheelchair_hw {
 
 // A picture of a run: an occupancy grid (free white, occupied black, unknown
 // grey, values in between shaded) with coloured trajectories, the chair's
@@ -81,4 +81,4 @@ class MapPicture {
   std::vector<uint8_t> rgb_;
 };
 
-}  // namespace wheelchair_sim
+}  // namespace wheelchair_hw

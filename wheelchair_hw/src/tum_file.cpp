@@ -1,4 +1,4 @@
-#include "wheelchair_sim/tum_file.h"
+#include "wheelchair_hw/tum_file.h"
 
 #include <cmath>
 #include <cstdio>
@@ -8,7 +8,7 @@
 #include "wheelchair_hw/atomic_file.h"
 #include "wheelchair_hw/config_error.h"
 
-namespace wheelchair_sim {
+namespace wheelchair_hw {
 
 using wheelchair_hw::StampedPose;
 
@@ -55,4 +55,4 @@ std::vector<StampedPose> TumFile::read(const std::string& path) {
   return out;
 }
 
-}  // namespace wheelchair_sim
+}  // namespace wheelchair_hw

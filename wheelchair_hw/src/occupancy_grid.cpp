@@ -1,8 +1,8 @@
-#include "wheelchair_sim/occupancy_grid.h"
+#include "wheelchair_hw/occupancy_grid.h"
 
 #include <stdexcept>
 
-namespace wheelchair_sim {
+namespace wheelchair_hw {
 
 OccupancyGrid::OccupancyGrid(int width, int height, double resolution, double origin_x,
                              double origin_y, int8_t fill)
@@ -12,4 +12,4 @@ OccupancyGrid::OccupancyGrid(int width, int height, double resolution, double or
   cells_.assign(static_cast<std::size_t>(width) * static_cast<std::size_t>(height), fill);
 }
 
-}  // namespace wheelchair_sim
+}  // namespace wheelchair_hw

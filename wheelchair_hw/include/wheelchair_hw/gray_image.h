@@ -4,7 +4,7 @@
 #include <string>
 #include <vector>
 
-namespace wheelchair_sim {
+namespace wheelchair_hw {
 
 // An 8-bit grey image, row 0 at the top (as stored in image files).
 struct GrayImage {
@@ -26,4 +26,4 @@ class ImageFile {
   static void writeRgbPng(int width, int height, const std::vector<uint8_t>& rgb, const std::string& path);
 };
 
-}  // namespace wheelchair_sim
+}  // namespace wheelchair_hw

@@ -1,13 +1,13 @@
-#include "wheelchair_sim/map_picture.h"
+#include "wheelchair_hw/map_picture.h"
 
 #include <algorithm>
 #include <cmath>
 #include <cstdlib>
 #include <stdexcept>
 
-#include "wheelchair_sim/gray_image.h"
+#include "wheelchair_hw/gray_image.h"
 
-namespace wheelchair_sim {
+namespace wheelchair_hw {
 
 using wheelchair_hw::Pose2D;
 
@@ -236,4 +236,4 @@ void MapPicture::drawSensors(const Pose2D& chair_pose, const std::vector<wheelch
 
 void MapPicture::write(const std::string& path) const { ImageFile::writeRgbPng(width_, height_, rgb_, path); }
 
-}  // namespace wheelchair_sim
+}  // namespace wheelchair_hw

@@ -1,4 +1,4 @@
-#include "wheelchair_sim/map_file.h"
+#include "wheelchair_hw/map_file.h"
 
 #include <cmath>
 #include <iomanip>
@@ -6,9 +6,9 @@
 
 #include "wheelchair_hw/atomic_file.h"
 #include "wheelchair_hw/config_reader.h"
-#include "wheelchair_sim/gray_image.h"
+#include "wheelchair_hw/gray_image.h"
 
-namespace wheelchair_sim {
+namespace wheelchair_hw {
 
 using wheelchair_hw::ConfigError;
 using wheelchair_hw::ConfigReader;
@@ -141,4 +141,4 @@ void MapFile::save(const OccupancyGrid& grid, const std::string& base_path, cons
   wheelchair_hw::AtomicFile::write(base_path + ".yaml", yaml.str());
 }
 
-}  // namespace wheelchair_sim
+}  // namespace wheelchair_hw

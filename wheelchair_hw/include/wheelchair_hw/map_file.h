@@ -3,9 +3,9 @@
 #include <string>
 
 #include "wheelchair_hw/pose2d.h"
-#include "wheelchair_sim/occupancy_grid.h"
+#include "wheelchair_hw/occupancy_grid.h"
 
-namespace wheelchair_sim {
+namespace wheelchair_hw {
 
 // The fields of a map_server map YAML.
 struct MapMetadata {
@@ -33,4 +33,4 @@ class MapFile {
                    const MapMetadata* extra = nullptr);
 };
 
-}  // namespace wheelchair_sim
+}  // namespace wheelchair_hw

@@ -5,7 +5,7 @@
 
 #include "wheelchair_hw/stamped_pose.h"
 
-namespace wheelchair_sim {
+namespace wheelchair_hw {
 
 // TUM trajectory text files ("t x y z qx qy qz qw" per line), as evo and
 // the TUM tools read them. Planar poses: z = 0, rotation about z only.
@@ -18,4 +18,4 @@ class TumFile {
   static std::vector<wheelchair_hw::StampedPose> read(const std::string& path);
 };
 
-}  // namespace wheelchair_sim
+}  // namespace wheelchair_hw
