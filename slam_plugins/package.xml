@@ -2,8 +2,19 @@
 <package format="2">
   <name>slam_plugins</name>
   <version>0.1.0</version>
-  <description>Interchangeable 2D SLAM backends behind one pluginlib interface, and SLAM accuracy metrics.</description>
+  <description>
+    Interchangeable 2D SLAM backends behind one pluginlib interface (likelihood field,
+    particle filter, pose graph, MRPT wrappers), the Slam and LaserMerger nodelets, SLAM
+    accuracy metrics, and tools to evaluate backends on real and simulated data.
+  </description>
   <maintainer email="dev@wheelchair.local">wheelchair developers</maintainer>
   <license>BSD-3-Clause</license>
+
   <buildtool_depend>catkin</buildtool_depend>
+  <depend>wheelchair_hw</depend>
+  <depend>wheelchair_sim</depend>
+  <depend>yaml-cpp</depend>
+  <depend>eigen</depend>
+  <test_depend>rosunit</test_depend>
+  <test_depend>rostest</test_depend>
 </package>
