@@ -15,6 +15,19 @@
   <depend>wheelchair_sim</depend>
   <depend>yaml-cpp</depend>
   <depend>eigen</depend>
+  <depend>roscpp</depend>
+  <depend>rosbag</depend>
+  <depend>pluginlib</depend>
+  <depend>nodelet</depend>
+  <depend>sensor_msgs</depend>
+  <depend>nav_msgs</depend>
+  <depend>geometry_msgs</depend>
+  <depend>tf2_ros</depend>
+  <depend>tf2_msgs</depend>
   <test_depend>rosunit</test_depend>
   <test_depend>rostest</test_depend>
+
+  <export>
+    <slam_plugins plugin="${prefix}/plugins.xml"/>
+  </export>
 </package>
