@@ -9,12 +9,14 @@ BUILD := $(CURDIR)/build
 JOBS ?= 2
 SETUP_STAMP := $(BUILD)/.setup-done
 DEVEL := source $(BUILD)/devel/setup.bash
+VENV := $(BUILD)/venv
+EVO_VERSION := 1.38.1
 
 # The one list of system packages (Debian bookworm).
 APT_PACKAGES := \
   build-essential cmake pkg-config git \
   catkin python3-catkin-pkg python3-empy python3-rospkg python3-nose python3-pytest \
-  python3-yaml python3-numpy python3-matplotlib \
+  python3-yaml python3-numpy python3-matplotlib python3-venv \
   ros-base-dev libroscpp-dev rosbash python3-roslaunch python3-rostest python3-rosunit \
   python3-rosbag python3-rosmsg python3-rosgraph python3-tf2-ros tf2-tools \
   python3-sensor-msgs python3-nav-msgs python3-geometry-msgs python3-rosgraph-msgs \
@@ -34,6 +36,7 @@ APT_PACKAGES := \
 all: build
 
 # Installs every system dependency; idempotent (apt-get only runs for missing packages).
+# Then evo (PyPI), for the metrics cross-check, into a virtualenv of its own: $(VENV).
 setup:
 	@missing=""; \
 	for p in $(APT_PACKAGES); do \
@@ -45,6 +48,10 @@ setup:
 	  $$SUDO apt-get update && \
 	  DEBIAN_FRONTEND=noninteractive $$SUDO apt-get install -y --no-install-recommends $$missing; \
 	else echo "make setup: all system packages present"; fi
+	@[ -e $(VENV)/.evo-$(EVO_VERSION) ] || { echo "make setup: installing evo==$(EVO_VERSION) into $(VENV)"; \
+	  [ -x $(VENV)/bin/python ] || /usr/bin/python3 -m venv $(VENV); \
+	  $(VENV)/bin/pip install --quiet --disable-pip-version-check evo==$(EVO_VERSION) && \
+	  touch $(VENV)/.evo-$(EVO_VERSION); }
 
 build:
 	@mkdir -p $(BUILD)

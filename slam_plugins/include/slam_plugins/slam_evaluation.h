@@ -37,7 +37,10 @@ class SlamEvaluation {
     AteResult ate;
     GlobalErrorResult global;
     RelativeErrorResult rpe;  // vs ground truth every rpe_delta_s
+    // In the SLAM map frame, or with ground truth in the world frame: the
+    // map frame moved by `anchor` so that the first pose is the true start.
     std::vector<wheelchair_hw::StampedPose> online, revised;
+    wheelchair_hw::Pose2D anchor;  // world <- map (identity without ground truth)
   };
 
   // Throws wheelchair_hw::ConfigError for a bad relations file, and

@@ -56,10 +56,17 @@ void writeOutputs(const SlamBackend& backend, const Dataset& data, const SlamEva
   if (map.width() > 0) {
     wheelchair_hw::MapFile::save(map, base + "map");
     wheelchair_hw::MapPicture(map).write(base + "map.png");
+    // Drawn in the SLAM map frame (odometry's frame at the start).
+    const wheelchair_hw::Pose2D to_map = r.anchor.inverse();
+    auto inMap = [&](const std::vector<StampedPose>& poses) {
+      std::vector<StampedPose> out = poses;
+      for (StampedPose& p : out) p.pose = to_map * p.pose;
+      return out;
+    };
     wheelchair_hw::MapPicture path(map);
     path.drawPath(data.odometry_track, wheelchair_hw::MapPicture::kOdometry);
-    if (!data.ground_truth.empty()) path.drawPath(data.ground_truth, wheelchair_hw::MapPicture::kGroundTruth);
-    path.drawPath(r.revised, wheelchair_hw::MapPicture::kSlam);
+    if (!data.ground_truth.empty()) path.drawPath(inMap(data.ground_truth), wheelchair_hw::MapPicture::kGroundTruth);
+    path.drawPath(inMap(r.revised), wheelchair_hw::MapPicture::kSlam);
     path.write(base + "path.png");
   }
   wheelchair_hw::AtomicFile::write(base + "metrics.json", metrics_json + "\n");
@@ -101,9 +108,20 @@ SlamEvaluation::Result SlamEvaluation::run(SlamBackend& backend, const std::stri
     r.relations = relative.evaluate(relations, revised);
     r.relations_online = relative.evaluate(relations, online);
   }
-  if (!data.ground_truth.empty()) {
+  if (!data.ground_truth.empty() && !r.revised.empty()) {
     r.has_ground_truth = true;
     const Trajectory truth(data.ground_truth);
+    // The SLAM map frame starts where the chair started; the ground truth is in
+    // the world frame. Anchor the estimate at the true start pose so that the
+    // global (unaligned) errors compare like with like, as the dissertation's
+    // runs did by starting at the world origin.
+    const wheelchair_hw::StampedPose* start = truth.nearest(r.revised.front().stamp, options.tolerance_s);
+    if (start) {
+      r.anchor = start->pose * r.revised.front().pose.inverse();
+      for (StampedPose& p : r.revised) p.pose = r.anchor * p.pose;
+      for (StampedPose& p : r.online) p.pose = r.anchor * p.pose;
+    }
+    const Trajectory revised(r.revised), online(r.online);
     r.ate = AbsoluteTrajectoryError().evaluate(truth, revised);
     GlobalError::Options global_options;
     global_options.tolerance_s = options.tolerance_s;
