@@ -48,7 +48,6 @@ std::vector<StampedPose> TumFile::read(const std::string& path) {
     if (!std::isfinite(t + x + y + norm) || norm < 1e-9) {
       throw wheelchair_hw::ConfigError(path, "line " + std::to_string(number), "values must be finite, quaternion non-zero");
     }
-    // Yaw of the rotation (planar poses).
     // Yaw of the rotation (planar poses); exact for quaternions of any length, as evo normalises.
     const double yaw = std::atan2(2.0 * (qw * qz + qx * qy), qw * qw + qx * qx - qy * qy - qz * qz);
     out.push_back({t, {x, y, yaw}});
