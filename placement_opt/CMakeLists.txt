@@ -1,4 +1,25 @@
 cmake_minimum_required(VERSION 3.10)
 project(placement_opt)
-find_package(catkin REQUIRED)
-catkin_package()
+
+set(CMAKE_CXX_STANDARD 17)
+set(CMAKE_CXX_STANDARD_REQUIRED ON)
+add_compile_options(-Wall -Wextra)
+
+find_package(catkin REQUIRED COMPONENTS wheelchair_hw wheelchair_sim slam_plugins)
+
+catkin_package(
+  INCLUDE_DIRS include
+  LIBRARIES placement_core
+  CATKIN_DEPENDS wheelchair_hw wheelchair_sim slam_plugins
+)
+
+# ROS-free core: state space, objective, optimisers, store, report.
+include_directories(include ${wheelchair_hw_INCLUDE_DIRS} ${wheelchair_sim_INCLUDE_DIRS} ${slam_plugins_INCLUDE_DIRS})
+file(GLOB PLACEMENT_CORE_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/src/*.cpp)
+add_library(placement_core ${PLACEMENT_CORE_SOURCES})
+target_link_libraries(placement_core ${wheelchair_hw_LIBRARIES})
+
+if(CATKIN_ENABLE_TESTING)
+  catkin_add_gtest(test_placement_core test/test_state_space.cpp)
+  target_link_libraries(test_placement_core placement_core gtest_main)
+endif()

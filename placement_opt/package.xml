@@ -2,8 +2,17 @@
 <package format="2">
   <name>placement_opt</name>
   <version>0.1.0</version>
-  <description>The LiDAR placement optimiser: state space, simulation-in-the-loop objective, optimisers and reports.</description>
+  <description>
+    The LiDAR placement optimiser: the state space of sensor placements and configurations,
+    a simulation-in-the-loop SLAM objective, optimisers (the dissertation's hill-climber and
+    others), a resumable SQLite store, reports, and an Optimiser nodelet.
+  </description>
   <maintainer email="dev@wheelchair.local">wheelchair developers</maintainer>
   <license>BSD-3-Clause</license>
+
   <buildtool_depend>catkin</buildtool_depend>
+  <depend>wheelchair_hw</depend>
+  <depend>wheelchair_sim</depend>
+  <depend>slam_plugins</depend>
+  <test_depend>rosunit</test_depend>
 </package>
