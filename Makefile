@@ -27,7 +27,7 @@ APT_PACKAGES := \
   libros-rosgraph-msgs-dev libvisualization-msgs-dev libactionlib-dev \
   libactionlib-msgs-dev libmove-base-msgs-dev libmap-msgs-dev \
   liburdfdom-dev liburdfdom-headers-dev liburdfdom-tools libeigen3-dev libyaml-cpp-dev \
-  libgtest-dev googletest libsqlite3-dev zlib1g-dev libpng-dev \
+  libgtest-dev googletest libsqlite3-dev sqlite3 zlib1g-dev libpng-dev \
   libceres-dev liboctomap-dev octomap-tools libompl-dev libmrpt-dev liblcm-dev liblcm-bin \
   python3-can python3-serial rviz xvfb
 
