@@ -20,9 +20,17 @@ add_library(placement_core ${PLACEMENT_CORE_SOURCES})
 find_package(PkgConfig REQUIRED)
 pkg_check_modules(SQLITE3 REQUIRED sqlite3)
 find_package(Threads REQUIRED)
+find_package(Eigen3 REQUIRED)
+include_directories(${EIGEN3_INCLUDE_DIR})
 target_link_libraries(placement_core ${wheelchair_hw_LIBRARIES} ${SQLITE3_LIBRARIES} Threads::Threads)
+
+# The optimisers compared at equal budgets on the analytic objective (ROS-free).
+add_executable(optimiser_bench tools/optimiser_bench_main.cpp)
+target_include_directories(optimiser_bench PRIVATE test)
+target_link_libraries(optimiser_bench placement_core)
 
 if(CATKIN_ENABLE_TESTING)
   catkin_add_gtest(test_placement_core test/test_state_space.cpp test/test_optimisers.cpp)
   target_link_libraries(test_placement_core placement_core gtest_main)
+  target_sources(test_placement_core PRIVATE test/test_search_optimisers.cpp)
 endif()

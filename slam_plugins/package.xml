@@ -15,6 +15,7 @@
   <depend>wheelchair_sim</depend>
   <depend>yaml-cpp</depend>
   <depend>eigen</depend>
+  <depend>libmrpt-dev</depend>  <!-- slam_mrpt: the mrpt_icp / mrpt_rbpf baselines -->
   <depend>roscpp</depend>
   <depend>rosbag</depend>
   <depend>pluginlib</depend>
@@ -24,10 +25,12 @@
   <depend>geometry_msgs</depend>
   <depend>tf2_ros</depend>
   <depend>tf2_msgs</depend>
+  <depend>std_srvs</depend>
   <test_depend>rosunit</test_depend>
   <test_depend>rostest</test_depend>
 
   <export>
     <slam_plugins plugin="${prefix}/plugins.xml"/>
+    <nodelet plugin="${prefix}/nodelet_plugins.xml"/>
   </export>
 </package>

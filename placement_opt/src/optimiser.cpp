@@ -4,7 +4,11 @@
 #include <stdexcept>
 #include <utility>
 
+#include "placement_opt/cma_es.h"
+#include "placement_opt/genetic_algorithm.h"
 #include "placement_opt/hill_climber.h"
+#include "placement_opt/simulated_annealing.h"
+#include "placement_opt/tabu_search.h"
 
 namespace placement_opt {
 
@@ -15,6 +19,10 @@ using Factory = std::function<std::unique_ptr<Optimiser>()>;
 const std::vector<std::pair<std::string, Factory>>& optimisers() {
   static const std::vector<std::pair<std::string, Factory>> kOptimisers = {
       {"hill_climber", [] { return std::unique_ptr<Optimiser>(new HillClimber()); }},
+      {"simulated_annealing", [] { return std::unique_ptr<Optimiser>(new SimulatedAnnealing()); }},
+      {"genetic", [] { return std::unique_ptr<Optimiser>(new GeneticAlgorithm()); }},
+      {"tabu", [] { return std::unique_ptr<Optimiser>(new TabuSearch()); }},
+      {"cma_es", [] { return std::unique_ptr<Optimiser>(new CmaEs()); }},
   };
   return kOptimisers;
 }

@@ -148,3 +148,46 @@ TEST(RosConversions, RejectsBadInput) {
   sensor_msgs::LaserScan empty;
   EXPECT_THROW(fromLaserScan(empty, frontMount()), std::invalid_argument);
 }
+
+TEST(RosConversions, OccupancyGridRoundTrips) {
+  OccupancyGrid g(3, 2, 0.1, -0.5, 1.5);
+  g.set(0, 0, OccupancyGrid::kOccupied);
+  g.set(2, 1, OccupancyGrid::kFree);
+  g.set(1, 1, 42);
+  const nav_msgs::OccupancyGrid msg = toOccupancyGridMsg(g, ros::Time(12.5), "map");
+  EXPECT_EQ(msg.header.frame_id, "map");
+  EXPECT_EQ(msg.header.stamp, ros::Time(12.5));
+  EXPECT_EQ(msg.info.width, 3u);
+  EXPECT_EQ(msg.info.height, 2u);
+  EXPECT_FLOAT_EQ(msg.info.resolution, 0.1f);
+  EXPECT_DOUBLE_EQ(msg.info.origin.position.x, -0.5);
+  EXPECT_DOUBLE_EQ(msg.info.origin.position.y, 1.5);
+  EXPECT_DOUBLE_EQ(msg.info.origin.orientation.w, 1.0);
+  EXPECT_EQ(msg.data[0], 100);  // row-major from the lowest y, as nav_msgs
+  EXPECT_EQ(msg.data[5], 0);
+  const OccupancyGrid back = fromOccupancyGridMsg(msg);
+  EXPECT_EQ(back.cells(), g.cells());
+  EXPECT_NEAR(back.resolution(), 0.1, 1e-7);
+  EXPECT_DOUBLE_EQ(back.originY(), 1.5);
+
+  nav_msgs::OccupancyGrid bad = msg;
+  bad.data.pop_back();
+  EXPECT_THROW(fromOccupancyGridMsg(bad), std::invalid_argument);
+  bad = msg;
+  bad.info.origin.orientation = yawToQuaternion(0.3);
+  EXPECT_THROW(fromOccupancyGridMsg(bad), std::invalid_argument);
+}
+
+TEST(RosConversions, PathKeepsEveryPoseAndStamp) {
+  const std::vector<StampedPose> poses = {{1000.0, {0.0, 0.0, 0.0}}, {1000.5, {1.0, -2.0, 1.5}}};
+  const nav_msgs::Path path = toPath(poses, ros::Time(1001.0), "map");
+  EXPECT_EQ(path.header.frame_id, "map");
+  ASSERT_EQ(path.poses.size(), 2u);
+  EXPECT_EQ(path.poses[1].header.stamp, ros::Time(1000.5));
+  EXPECT_EQ(path.poses[1].header.frame_id, "map");
+  EXPECT_DOUBLE_EQ(path.poses[1].pose.position.y, -2.0);
+  EXPECT_NEAR(quaternionToYaw(path.poses[1].pose.orientation), 1.5, 1e-12);
+  const geometry_msgs::PoseStamped p = toPoseStamped({3.0, 4.0, -0.5}, ros::Time(7.0), "odom");
+  EXPECT_EQ(p.header.frame_id, "odom");
+  EXPECT_DOUBLE_EQ(p.pose.position.x, 3.0);
+}

@@ -9,18 +9,24 @@
 // measure, NaN: erroneous reading; all kept as they are).
 
 #include <geometry_msgs/Pose.h>
+#include <geometry_msgs/PoseStamped.h>
 #include <geometry_msgs/Quaternion.h>
 #include <geometry_msgs/Transform.h>
 #include <geometry_msgs/TransformStamped.h>
+#include <nav_msgs/OccupancyGrid.h>
 #include <nav_msgs/Odometry.h>
+#include <nav_msgs/Path.h>
 #include <ros/time.h>
 #include <sensor_msgs/LaserScan.h>
 
 #include <string>
+#include <vector>
 
+#include "wheelchair_hw/occupancy_grid.h"
 #include "wheelchair_hw/pose2d.h"
 #include "wheelchair_hw/scan.h"
 #include "wheelchair_hw/sensor_mount.h"
+#include "wheelchair_hw/stamped_pose.h"
 #include "wheelchair_hw/velocity_command.h"
 
 namespace wheelchair_hw {
@@ -74,5 +80,19 @@ sensor_msgs::LaserScan toLaserScan(const Scan& scan, const ros::Time& stamp);
 // name, pose, rate and noise are kept. Throws std::invalid_argument when the
 // message is inconsistent (no beams, non-finite angles).
 Scan fromLaserScan(const sensor_msgs::LaserScan& msg, const SensorMount& mount);
+
+// nav_msgs/OccupancyGrid with the same cells (both use nav_msgs
+// conventions), the origin unrotated at z = 0; and back. fromOccupancyGridMsg
+// throws std::invalid_argument when the data size does not match, the
+// resolution is not > 0 or the origin is rotated.
+nav_msgs::OccupancyGrid toOccupancyGridMsg(const OccupancyGrid& grid, const ros::Time& stamp,
+                                           const std::string& frame);
+OccupancyGrid fromOccupancyGridMsg(const nav_msgs::OccupancyGrid& msg);
+
+geometry_msgs::PoseStamped toPoseStamped(const Pose2D& pose, const ros::Time& stamp, const std::string& frame);
+// A trajectory as nav_msgs/Path in `frame`, each pose at its own stamp
+// (stamp = the path's when it is empty). Stamps that ros::Time cannot hold
+// are a std::invalid_argument, as in toRosTime.
+nav_msgs::Path toPath(const std::vector<StampedPose>& poses, const ros::Time& stamp, const std::string& frame);
 
 }  // namespace wheelchair_hw

@@ -138,4 +138,51 @@ Scan fromLaserScan(const sensor_msgs::LaserScan& msg, const SensorMount& mount) 
   return scan;
 }
 
+nav_msgs::OccupancyGrid toOccupancyGridMsg(const OccupancyGrid& grid, const ros::Time& stamp,
+                                           const std::string& frame) {
+  nav_msgs::OccupancyGrid msg;
+  msg.header.stamp = stamp;
+  msg.header.frame_id = frame;
+  msg.info.map_load_time = stamp;
+  msg.info.resolution = static_cast<float>(grid.resolution());
+  msg.info.width = static_cast<uint32_t>(grid.width());
+  msg.info.height = static_cast<uint32_t>(grid.height());
+  msg.info.origin = toPoseMsg(Pose2D(grid.originX(), grid.originY(), 0.0));
+  msg.data = grid.cells();
+  return msg;
+}
+
+OccupancyGrid fromOccupancyGridMsg(const nav_msgs::OccupancyGrid& msg) {
+  const std::size_t w = msg.info.width, h = msg.info.height;
+  if (msg.data.size() != w * h) {
+    throw std::invalid_argument("OccupancyGrid of " + std::to_string(w) + " x " + std::to_string(h) + " cells has " +
+                                std::to_string(msg.data.size()) + " values");
+  }
+  if (!(msg.info.resolution > 0.0f)) throw std::invalid_argument("OccupancyGrid resolution must be > 0");
+  if (std::fabs(quaternionToYaw(msg.info.origin.orientation)) > 1e-6) {
+    throw std::invalid_argument("OccupancyGrid with a rotated origin is not supported");
+  }
+  OccupancyGrid grid(static_cast<int>(w), static_cast<int>(h), msg.info.resolution, msg.info.origin.position.x,
+                     msg.info.origin.position.y);
+  grid.cells() = msg.data;
+  return grid;
+}
+
+geometry_msgs::PoseStamped toPoseStamped(const Pose2D& pose, const ros::Time& stamp, const std::string& frame) {
+  geometry_msgs::PoseStamped msg;
+  msg.header.stamp = stamp;
+  msg.header.frame_id = frame;
+  msg.pose = toPoseMsg(pose);
+  return msg;
+}
+
+nav_msgs::Path toPath(const std::vector<StampedPose>& poses, const ros::Time& stamp, const std::string& frame) {
+  nav_msgs::Path path;
+  path.header.stamp = stamp;
+  path.header.frame_id = frame;
+  path.poses.reserve(poses.size());
+  for (const StampedPose& p : poses) path.poses.push_back(toPoseStamped(p.pose, toRosTime(p.stamp), frame));
+  return path;
+}
+
 }  // namespace wheelchair_hw

@@ -1,0 +1,164 @@
+#pragma once
+
+#include <cstdint>
+#include <memory>
+#include <string>
+#include <vector>
+
+#include "slam_plugins/likelihood_field_map.h"
+#include "slam_plugins/particle.h"
+#include "slam_plugins/scan_matcher.h"
+#include "slam_plugins/slam_backend_base.h"
+#include "slam_plugins/worker_pool.h"
+
+namespace slam_plugins {
+
+// Backend "particle_filter": a Rao-Blackwellised particle filter in the
+// style of GMapping (Grisetti et al. 2007) and LaMa's PF SLAM (Pedrosa et al.
+// 2017). Each particle carries a pose, a path and its own map (log-odds
+// occupancy plus an incrementally updated distance field). At every
+// integration each particle
+//   1. draws its motion from the odometry increment with noise growing with
+//      the distance and the angle travelled,
+//   2. refines the drawn pose by matching the scan against its own map
+//      (robust Levenberg-Marquardt on the distance field): the scan-matched
+//      proposal; a poor match keeps the drawn pose,
+//   3. multiplies its weight by the likelihood of the scan at that pose;
+// then the filter resamples (systematic, low variance) only when the
+// effective sample size Neff = 1 / Σ w² falls below resample_threshold × N,
+// and every distinct particle inserts the scan into its map. Copies made by
+// resampling share their parent's map tiles and path nodes; copies of one
+// parent insert the scan once and share the result.
+//
+// Particles are processed by SlamOptions::threads threads. Every random
+// number a particle draws comes from a stream keyed by (SlamOptions::seed,
+// update, particle), and everything else is computed in a fixed order, so
+// the result does not depend on the thread count.
+//
+// pose() and map() are the best particle's (highest weight), and
+// trajectory() is the best particle's path.
+class ParticleFilterSlam : public SlamBackendBase {
+ public:
+  // Keys of the "particle_filter" section of a SLAM config, with defaults.
+  struct Options {
+    // Occupancy (log-odds) updates of every particle's map.
+    double hit = 0.85;
+    double miss = -0.4;
+    double min_log_odds = -2.0;
+    double max_log_odds = 3.5;
+    double occupied_threshold = 0.0;
+    double max_free_range = 8.0;  // m; beams without a return clear this far (0: their full length)
+    // Distance field bound (m): the reach of the scan matcher.
+    double max_distance = 0.5;
+    // Scan matcher (the proposal).
+    std::string loss = "cauchy";  // squared | huber | cauchy | tukey
+    double loss_scale = 0.05;     // m
+    int max_iterations = 15;
+    double inlier_distance = 0.1;  // m
+    // Returns thinned to this spacing (m) and count before matching; 0: all.
+    double point_spacing = 0.0;
+    int max_points = 0;
+    // A match with fewer inliers than this share, or one that moves the drawn
+    // pose further than max_correction (m) / max_rotation_correction (rad),
+    // is refused: the particle keeps the drawn pose.
+    double min_inlier_fraction = 0.3;
+    double max_correction = 0.5;
+    double max_rotation_correction = 0.5;
+    // Motion model: the standard deviation of the noise added to the
+    // odometry increment, per m travelled and per rad turned.
+    double sigma_xy_per_m = 0.1;       // m / m
+    double sigma_xy_per_rad = 0.05;    // m / rad
+    double sigma_theta_per_m = 0.05;   // rad / m
+    double sigma_theta_per_rad = 0.1;  // rad / rad
+    // Observation likelihood: log w += -Σ ρ(d_i) / (2 loss_scale²) × likelihood_beams / n,
+    // ρ the robust loss of each of the n matched points' distance to the map:
+    // the scan counts as likelihood_beams independent beams (beams of one
+    // scan are far from independent; fewer makes the weights flatter).
+    double likelihood_beams = 1.0;
+    // Resample when Neff < resample_threshold × particles (0: never, 1: every update).
+    double resample_threshold = 0.5;
+    // Match every scan between integrations against the best particle's
+    // map (false: odometry alone there).
+    bool track_scans = true;
+    // map(): "trinary" (0 / 100 / -1) or "probability" (0..100 / -1).
+    std::string map_export = "trinary";
+  };
+
+  // What the last integration did.
+  struct UpdateInfo {
+    uint64_t update = 0;     // integrations so far, the first scan included
+    double neff = 0.0;       // effective sample size before resampling
+    bool resampled = false;
+    std::size_t inserted = 0;  // distinct maps the scan was inserted into
+    std::size_t best = 0;      // index of the best particle afterwards
+    int refused = 0;           // particles whose match was refused
+  };
+
+  struct Stats {
+    uint64_t updates = 0;
+    uint64_t resamplings = 0;
+    uint64_t matches = 0;            // proposals: one per particle and integration
+    uint64_t match_iterations = 0;   // of the proposals' matches
+    uint64_t refused = 0;            // proposals that kept the drawn pose
+    uint64_t inserts = 0;     // map inserts (copies of one parent insert once)
+    uint64_t cell_flips = 0;  // cells whose occupied state an insert flipped (distance field work)
+  };
+
+  ParticleFilterSlam();
+  ~ParticleFilterSlam() override;
+
+  std::string name() const override { return "particle_filter"; }
+  wheelchair_hw::OccupancyGrid map() const override;
+
+  const Options& backendOptions() const { return pf_options_; }
+  const std::vector<Particle>& particles() const { return particles_; }
+  std::size_t bestIndex() const { return best_; }
+  const UpdateInfo& lastUpdate() const { return last_update_; }
+  const Stats& stats() const { return stats_; }
+
+  // Reads the "particle_filter" keys; throws wheelchair_hw::ConfigError naming the key.
+  static Options readOptions(const SlamConfig& config);
+
+ protected:
+  void configureBackend(const SlamConfig& config) override;
+  wheelchair_hw::Pose2D integrate(const PointCloud& cloud, const wheelchair_hw::Pose2D& predicted,
+                                  const wheelchair_hw::Pose2D& odometry) override;
+  wheelchair_hw::Pose2D track(const PointCloud& cloud, const wheelchair_hw::Pose2D& predicted,
+                              const wheelchair_hw::Pose2D& odometry) override;
+  std::vector<wheelchair_hw::Pose2D> revisedKeyframes() const override;
+  uint64_t memoryBytes() const override;
+
+ private:
+  struct Proposal {
+    bool refused = false;
+    int iterations = 0;
+  };
+
+  void start(const PointCloud& cloud, const wheelchair_hw::Pose2D& pose);
+  // Samples, matches and weighs particle i (safe to run for distinct i in parallel).
+  void propose(std::size_t i, const wheelchair_hw::Pose2D& delta, Proposal& out);
+  double normalizeWeights();  // returns Neff
+  void resample();
+  void insertScan(const PointCloud& cloud);
+  bool matchAcceptable(const ScanMatcher::Result& r, const wheelchair_hw::Pose2D& from) const;
+
+  Options pf_options_;
+  LikelihoodFieldMap::Options map_options_;
+  ScanMatcher matcher_;
+  std::unique_ptr<WorkerPool> pool_;
+  std::vector<Particle> particles_;
+  // After resampling: the particles that are copies of one parent (same pose,
+  // same map), as [first, end) ranges of particles_; else one per particle.
+  std::vector<std::size_t> group_starts_;
+  std::size_t best_ = 0;
+  uint64_t seed_ = 1;
+  wheelchair_hw::Pose2D last_odometry_;  // at the last integration
+  wheelchair_hw::Pose2D last_estimate_;  // the pose the last integration returned
+  std::vector<wheelchair_hw::Point2D> points_;  // the matched returns of the current cloud
+  std::vector<Proposal> proposals_;
+  std::vector<std::size_t> flips_;  // per insert group, scratch
+  UpdateInfo last_update_;
+  Stats stats_;
+};
+
+}  // namespace slam_plugins

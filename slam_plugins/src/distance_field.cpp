@@ -1,0 +1,178 @@
+#include "slam_plugins/distance_field.h"
+
+#include <stdexcept>
+
+namespace slam_plugins {
+
+namespace {
+constexpr int kNeighbours[8][2] = {{-1, -1}, {0, -1}, {1, -1}, {-1, 0}, {1, 0}, {-1, 1}, {0, 1}, {1, 1}};
+}  // namespace
+
+DistanceField::DistanceField(const Options& options)
+    : options_(options), inv_resolution_(1.0 / options.resolution) {
+  if (!(options.resolution > 0.0)) throw std::invalid_argument("DistanceField: resolution must be > 0");
+  max_cells_ = static_cast<int>(std::floor(options.max_distance * inv_resolution_ + 1e-9));
+  if (max_cells_ < 1 || max_cells_ > 126) {
+    throw std::invalid_argument("DistanceField: max_distance must be 1 to 126 cells");
+  }
+  max_squared_ = max_cells_ * max_cells_;
+  max_distance_ = static_cast<float>(max_cells_ * options.resolution);
+  distances_.resize(static_cast<std::size_t>(max_squared_) + 1);
+  for (int sq = 0; sq <= max_squared_; ++sq) {
+    distances_[static_cast<std::size_t>(sq)] = static_cast<float>(std::sqrt(static_cast<double>(sq)) * options.resolution);
+  }
+  distance_ = TileGrid<float>(max_distance_);
+}
+
+std::size_t DistanceField::memoryBytes() const {
+  std::size_t bytes = state_.memoryBytes() + distance_.memoryBytes();
+  for (const auto& b : queue_.buckets) bytes += b.capacity() * sizeof(Entry);
+  return bytes;
+}
+
+bool DistanceField::nearestObstacle(const CellIndex& c, CellIndex& obstacle) const {
+  const State& s = state_.get(c);
+  if (s.dx == kNone) return false;
+  obstacle = {c.x + s.dx, c.y + s.dy};
+  return true;
+}
+
+void DistanceField::push(const CellIndex& c, int priority) {
+  if (queue_.buckets.empty()) queue_.buckets.resize(static_cast<std::size_t>(max_squared_) + 1);
+  queue_.buckets[static_cast<std::size_t>(priority)].push_back({c, priority});
+  ++queued_;
+  if (priority < min_bucket_) min_bucket_ = priority;
+}
+
+void DistanceField::clearCell(const CellIndex& c, State& s) {
+  s.dx = s.dy = kNone;
+  if (distance_.get(c) != max_distance_) distance_.at(c) = max_distance_;
+}
+
+void DistanceField::addObstacle(const CellIndex& c) {
+  if (state_.get(c).flags & kObstacleFlag) return;
+  State& s = state_.at(c);
+  s.flags = kObstacleFlag | kQueuedFlag;  // and no longer to be raised
+  s.dx = s.dy = 0;
+  distance_.at(c) = 0.0f;
+  push(c, 0);
+}
+
+void DistanceField::removeObstacle(const CellIndex& c) {
+  if (!(state_.get(c).flags & kObstacleFlag)) return;
+  State& s = state_.at(c);
+  s.flags = kRaiseFlag;
+  clearCell(c, s);
+  push(c, 0);
+}
+
+void DistanceField::apply(const std::vector<CellChange>& changes) {
+  for (const CellChange& ch : changes) {
+    if (ch.occupied) {
+      addObstacle(ch.cell);
+    } else {
+      removeObstacle(ch.cell);
+    }
+  }
+}
+
+std::size_t DistanceField::update() {
+  std::size_t processed = 0;
+  auto& buckets = queue_.buckets;
+  while (queued_ > 0) {
+    while (buckets[static_cast<std::size_t>(min_bucket_)].empty()) ++min_bucket_;
+    auto& bucket = buckets[static_cast<std::size_t>(min_bucket_)];
+    const Entry e = bucket.back();
+    bucket.pop_back();
+    --queued_;
+    const State s = state_.get(e.cell);
+    if (s.flags & kRaiseFlag) {
+      raise(e.cell);
+      ++processed;
+    } else if (s.dx != kNone && squared(s.dx, s.dy) == e.priority) {
+      // (An entry whose cell was lowered further since is stale: skipped.)
+      if (s.flags & kQueuedFlag) state_.at(e.cell).flags &= static_cast<uint8_t>(~kQueuedFlag);
+      if (state_.get(e.cell.x + s.dx, e.cell.y + s.dy).flags & kObstacleFlag) {
+        lower(e.cell, s);
+        ++processed;
+      }
+    }
+  }
+  min_bucket_ = 0;
+  return processed;
+}
+
+// The obstacle that `c` referred to is gone: every neighbour that referred to
+// a vanished obstacle is cleared and raised in turn; neighbours that still
+// refer to a live obstacle are queued to lower into the cleared region.
+void DistanceField::raise(const CellIndex& c) {
+  for (const auto& d : kNeighbours) {
+    const CellIndex n{c.x + d[0], c.y + d[1]};
+    const State& sn = state_.get(n);
+    if (sn.dx == kNone || (sn.flags & kRaiseFlag)) continue;
+    const int old = squared(sn.dx, sn.dy);
+    if (!(state_.get(n.x + sn.dx, n.y + sn.dy).flags & kObstacleFlag)) {
+      State& w = state_.at(n);
+      clearCell(n, w);
+      w.flags = static_cast<uint8_t>((w.flags & ~kQueuedFlag) | kRaiseFlag);
+      push(n, old);
+    } else if (!(sn.flags & kQueuedFlag)) {
+      state_.at(n).flags |= kQueuedFlag;
+      push(n, old);
+    }
+  }
+  State& s = state_.at(c);
+  s.flags &= static_cast<uint8_t>(~kRaiseFlag);
+}
+
+// Offers the obstacle of `c` to its neighbours.
+void DistanceField::lower(const CellIndex& c, const State& s) {
+  const int ox = c.x + s.dx, oy = c.y + s.dy;
+  constexpr int kMask = TileGrid<State>::kTileMask;
+  const int ix = c.x & kMask, iy = c.y & kMask;
+  if (ix > 0 && iy > 0 && ix < kMask && iy < kMask) {
+    // All neighbours in c's tile: one lookup for the lot.
+    const int tx = TileGrid<State>::tileOf(c.x), ty = TileGrid<State>::tileOf(c.y);
+    State* st = nullptr;
+    float* dt = nullptr;
+    const int centre = TileGrid<State>::indexInTile(c.x, c.y);
+    const State* ro = state_.tileData(tx, ty);
+    for (const auto& d : kNeighbours) {
+      const int k = centre + d[1] * TileGrid<State>::kTileSize + d[0];
+      const State& sn = st ? st[k] : ro[k];
+      if (sn.flags & kRaiseFlag) continue;
+      const int dx = ox - (c.x + d[0]), dy = oy - (c.y + d[1]);
+      const int sq = squared(dx, dy);
+      if (sq > max_squared_) continue;
+      if (sn.dx != kNone && sq >= squared(sn.dx, sn.dy)) continue;
+      if (!st) {
+        st = state_.mutableTileData(tx, ty);
+        dt = distance_.mutableTileData(tx, ty);
+      }
+      State& w = st[k];
+      w.dx = static_cast<int8_t>(dx);
+      w.dy = static_cast<int8_t>(dy);
+      w.flags |= kQueuedFlag;
+      dt[k] = distances_[static_cast<std::size_t>(sq)];
+      push({c.x + d[0], c.y + d[1]}, sq);
+    }
+    return;
+  }
+  for (const auto& d : kNeighbours) {
+    const int nx = c.x + d[0], ny = c.y + d[1];
+    const State& sn = state_.get(nx, ny);
+    if (sn.flags & kRaiseFlag) continue;
+    const int dx = ox - nx, dy = oy - ny;
+    const int sq = squared(dx, dy);
+    if (sq > max_squared_) continue;
+    if (sn.dx != kNone && sq >= squared(sn.dx, sn.dy)) continue;
+    State& w = state_.at(nx, ny);
+    w.dx = static_cast<int8_t>(dx);
+    w.dy = static_cast<int8_t>(dy);
+    w.flags |= kQueuedFlag;
+    distance_.at(nx, ny) = distances_[static_cast<std::size_t>(sq)];
+    push({nx, ny}, sq);
+  }
+}
+
+}  // namespace slam_plugins

@@ -1,0 +1,209 @@
+#include "slam_plugins/likelihood_field_slam.h"
+
+#include <cmath>
+
+namespace slam_plugins {
+
+using wheelchair_hw::ConfigReader;
+using wheelchair_hw::OccupancyGrid;
+using wheelchair_hw::Pose2D;
+
+LikelihoodFieldSlam::Options LikelihoodFieldSlam::readOptions(const SlamConfig& config) {
+  const ConfigReader r = config.backendReader();
+  r.allowOnly({"hit", "miss", "min_log_odds", "max_log_odds", "occupied_threshold", "max_free_range", "max_distance",
+               "loss", "loss_scale", "max_iterations", "translation_tolerance", "rotation_tolerance", "inlier_distance",
+               "rotation_search", "rotation_search_step", "search_skip_score", "constant_velocity", "constant_velocity_margin", "point_spacing", "max_points",
+               "track_scans", "min_inlier_fraction", "max_correction", "max_rotation_correction", "odometry_sigma_xy",
+               "odometry_sigma_xy_per_m", "odometry_sigma_theta", "odometry_sigma_theta_per_rad", "map_export"});
+  Options o;
+  o.hit = r.number("hit", o.hit);
+  o.miss = r.number("miss", o.miss);
+  o.min_log_odds = r.number("min_log_odds", o.min_log_odds);
+  o.max_log_odds = r.number("max_log_odds", o.max_log_odds);
+  o.occupied_threshold = r.number("occupied_threshold", o.occupied_threshold);
+  o.max_free_range = r.number("max_free_range", o.max_free_range);
+  o.max_distance = r.number("max_distance", o.max_distance);
+  o.loss = r.text("loss", o.loss);
+  o.loss_scale = r.number("loss_scale", o.loss_scale);
+  o.max_iterations = r.integer("max_iterations", o.max_iterations);
+  o.translation_tolerance = r.number("translation_tolerance", o.translation_tolerance);
+  o.rotation_tolerance = r.number("rotation_tolerance", o.rotation_tolerance);
+  o.inlier_distance = r.number("inlier_distance", o.inlier_distance);
+  o.rotation_search = r.number("rotation_search", o.rotation_search);
+  o.rotation_search_step = r.number("rotation_search_step", o.rotation_search_step);
+  o.search_skip_score = r.number("search_skip_score", o.search_skip_score);
+  o.constant_velocity = r.boolean("constant_velocity", o.constant_velocity);
+  o.constant_velocity_margin = r.number("constant_velocity_margin", o.constant_velocity_margin);
+  o.point_spacing = r.number("point_spacing", o.point_spacing);
+  o.max_points = r.integer("max_points", o.max_points);
+  o.track_scans = r.boolean("track_scans", o.track_scans);
+  o.min_inlier_fraction = r.number("min_inlier_fraction", o.min_inlier_fraction);
+  o.max_correction = r.number("max_correction", o.max_correction);
+  o.max_rotation_correction = r.number("max_rotation_correction", o.max_rotation_correction);
+  o.odometry_sigma_xy = r.number("odometry_sigma_xy", o.odometry_sigma_xy);
+  o.odometry_sigma_xy_per_m = r.number("odometry_sigma_xy_per_m", o.odometry_sigma_xy_per_m);
+  o.odometry_sigma_theta = r.number("odometry_sigma_theta", o.odometry_sigma_theta);
+  o.odometry_sigma_theta_per_rad = r.number("odometry_sigma_theta_per_rad", o.odometry_sigma_theta_per_rad);
+  o.map_export = r.text("map_export", o.map_export);
+
+  if (!(o.hit > 0.0)) r.fail("hit", "must be > 0");
+  if (!(o.miss < 0.0)) r.fail("miss", "must be < 0");
+  if (!(o.min_log_odds < 0.0)) r.fail("min_log_odds", "must be < 0");
+  if (!(o.max_log_odds > 0.0)) r.fail("max_log_odds", "must be > 0");
+  if (!(o.occupied_threshold >= 0.0 && o.occupied_threshold < o.max_log_odds)) {
+    r.fail("occupied_threshold", "must be in [0, max_log_odds)");
+  }
+  if (!(o.max_free_range >= 0.0)) r.fail("max_free_range", "must be >= 0");
+  const double res = config.options.resolution;
+  if (!(o.max_distance >= res && o.max_distance <= 126.0 * res)) {
+    r.fail("max_distance", "must be 1 to 126 cells of the map resolution");
+  }
+  RobustLoss::Kind kind;
+  if (!RobustLoss::parse(o.loss, kind)) r.fail("loss", "must be squared, huber, cauchy or tukey");
+  if (!(o.loss_scale > 0.0)) r.fail("loss_scale", "must be > 0");
+  if (o.max_iterations < 1 || o.max_iterations > 1000) r.fail("max_iterations", "must be in [1, 1000]");
+  if (!(o.translation_tolerance > 0.0)) r.fail("translation_tolerance", "must be > 0");
+  if (!(o.rotation_tolerance > 0.0)) r.fail("rotation_tolerance", "must be > 0");
+  if (!(o.inlier_distance > 0.0)) r.fail("inlier_distance", "must be > 0");
+  if (!(o.rotation_search >= 0.0 && o.rotation_search <= M_PI)) r.fail("rotation_search", "must be in [0, pi]");
+  if (!(o.rotation_search_step > 0.0)) r.fail("rotation_search_step", "must be > 0");
+  if (!(o.search_skip_score >= 0.0 && o.search_skip_score <= 1.0)) r.fail("search_skip_score", "must be in [0, 1]");
+  if (!(o.constant_velocity_margin >= 0.0 && o.constant_velocity_margin < 1.0)) {
+    r.fail("constant_velocity_margin", "must be in [0, 1)");
+  }
+  if (!(o.point_spacing >= 0.0)) r.fail("point_spacing", "must be >= 0");
+  if (o.max_points < 0) r.fail("max_points", "must be >= 0");
+  if (!(o.min_inlier_fraction >= 0.0 && o.min_inlier_fraction <= 1.0)) r.fail("min_inlier_fraction", "must be in [0, 1]");
+  if (!(o.max_correction > 0.0)) r.fail("max_correction", "must be > 0");
+  if (!(o.max_rotation_correction > 0.0)) r.fail("max_rotation_correction", "must be > 0");
+  if (!(o.odometry_sigma_xy >= 0.0)) r.fail("odometry_sigma_xy", "must be >= 0 (0: no prior)");
+  if (!(o.odometry_sigma_xy_per_m >= 0.0)) r.fail("odometry_sigma_xy_per_m", "must be >= 0");
+  if (!(o.odometry_sigma_theta >= 0.0)) r.fail("odometry_sigma_theta", "must be >= 0 (0: no prior)");
+  if (!(o.odometry_sigma_theta_per_rad >= 0.0)) r.fail("odometry_sigma_theta_per_rad", "must be >= 0");
+  if (o.map_export != "trinary" && o.map_export != "probability") r.fail("map_export", "must be trinary or probability");
+  return o;
+}
+
+void LikelihoodFieldSlam::configureBackend(const SlamConfig& config) {
+  lf_options_ = readOptions(config);
+  const Options& o = lf_options_;
+  LikelihoodFieldMap::Options m;
+  m.occupancy.resolution = options().resolution;
+  m.occupancy.hit = o.hit;
+  m.occupancy.miss = o.miss;
+  m.occupancy.min_log_odds = o.min_log_odds;
+  m.occupancy.max_log_odds = o.max_log_odds;
+  m.occupancy.occupied_threshold = o.occupied_threshold;
+  m.occupancy.max_free_range = o.max_free_range;
+  m.max_distance = o.max_distance;
+  map_ = LikelihoodFieldMap(m);
+  ScanMatcher::Options s;
+  RobustLoss::parse(o.loss, s.loss.kind);
+  s.loss.scale = o.loss_scale;
+  s.max_iterations = o.max_iterations;
+  s.inlier_distance = o.inlier_distance;
+  s.translation_tolerance = o.translation_tolerance;
+  s.rotation_tolerance = o.rotation_tolerance;
+  s.rotation_search = o.rotation_search;
+  s.rotation_search_step = o.rotation_search_step;
+  s.start_margin = o.constant_velocity_margin;
+  s.search_skip_score = o.search_skip_score;
+  matcher_ = ScanMatcher(s);
+  stats_ = Stats();
+  recent_.clear();
+}
+
+namespace {
+constexpr std::size_t kRecent = 32;
+constexpr double kMinVelocitySpan = 0.1;  // s
+constexpr double kMaxVelocitySpan = 1.0;  // s
+}  // namespace
+
+void LikelihoodFieldSlam::remember(double stamp, const Pose2D& pose) {
+  if (!recent_.empty() && stamp <= recent_.back().stamp) {
+    recent_.back().pose = pose;  // the same scan again (track, then integrate)
+    return;
+  }
+  if (recent_.size() == kRecent) recent_.erase(recent_.begin());
+  recent_.push_back({stamp, pose});
+}
+
+bool LikelihoodFieldSlam::velocityPrediction(double stamp, Pose2D& out) const {
+  if (recent_.size() < 2) return false;
+  const Recent& last = recent_.back();
+  // The newest earlier estimate at least kMinVelocitySpan older than the last.
+  for (std::size_t i = recent_.size() - 1; i-- > 0;) {
+    const double span = last.stamp - recent_[i].stamp;
+    if (span < kMinVelocitySpan) continue;
+    if (span > kMaxVelocitySpan) return false;
+    const Pose2D motion = recent_[i].pose.between(last.pose);
+    const double k = (stamp - last.stamp) / span;
+    if (!(k >= 0.0 && k <= 10.0)) return false;
+    out = last.pose * Pose2D(motion.x * k, motion.y * k, motion.theta * k);
+    return true;
+  }
+  return false;
+}
+
+Pose2D LikelihoodFieldSlam::matchCloud(const PointCloud& cloud, const Pose2D& predicted) {
+  const Options& o = lf_options_;
+  ScanMatcher::collectPoints(cloud, o.point_spacing, static_cast<std::size_t>(o.max_points), points_);
+  ScanMatcher::Prior prior;
+  const bool use_prior = options().use_odometry && (o.odometry_sigma_xy > 0.0 || o.odometry_sigma_theta > 0.0);
+  if (use_prior) {
+    // The odometry motion since the previous estimate sets the prior's width.
+    const Pose2D motion = pose().between(predicted);
+    const double k2 = o.loss_scale * o.loss_scale;
+    prior.pose = predicted;
+    if (o.odometry_sigma_xy > 0.0) {
+      const double s = o.odometry_sigma_xy + o.odometry_sigma_xy_per_m * std::hypot(motion.x, motion.y);
+      prior.information(0, 0) = prior.information(1, 1) = k2 / (s * s);
+    }
+    if (o.odometry_sigma_theta > 0.0) {
+      const double s = o.odometry_sigma_theta + o.odometry_sigma_theta_per_rad * std::fabs(motion.theta);
+      prior.information(2, 2) = k2 / (s * s);
+    }
+  }
+  starts_.assign(1, predicted);
+  Pose2D velocity;
+  if (o.constant_velocity && velocityPrediction(cloud.stamp, velocity)) starts_.push_back(velocity);
+  last_match_ = matcher_.match(map_.field(), points_, starts_, use_prior ? &prior : nullptr);
+  ++stats_.matches;
+  stats_.iterations += static_cast<uint64_t>(last_match_.iterations);
+  const Pose2D& p = last_match_.pose;
+  const Pose2D& start = starts_[static_cast<std::size_t>(last_match_.start)];
+  const bool ok = last_match_.points > 0 && std::isfinite(p.x) && std::isfinite(p.y) && std::isfinite(p.theta) &&
+                  last_match_.inlier_fraction >= o.min_inlier_fraction &&
+                  std::hypot(p.x - start.x, p.y - start.y) <= o.max_correction &&
+                  std::fabs(wheelchair_hw::normalizeAngle(p.theta - start.theta)) <= o.max_rotation_correction;
+  if (!ok) {
+    ++stats_.refused;
+    return predicted;
+  }
+  return p;
+}
+
+Pose2D LikelihoodFieldSlam::integrate(const PointCloud& cloud, const Pose2D& predicted, const Pose2D&) {
+  const Pose2D pose = map_.empty() ? predicted : matchCloud(cloud, predicted);
+  stats_.cell_changes += map_.insert(cloud, pose);
+  remember(cloud.stamp, pose);
+  return pose;
+}
+
+Pose2D LikelihoodFieldSlam::track(const PointCloud& cloud, const Pose2D& predicted, const Pose2D&) {
+  if (!lf_options_.track_scans || map_.empty()) return predicted;
+  const Pose2D pose = matchCloud(cloud, predicted);
+  remember(cloud.stamp, pose);
+  return pose;
+}
+
+OccupancyGrid LikelihoodFieldSlam::map() const {
+  return map_.toOccupancyGrid(lf_options_.map_export == "probability" ? OccupancyMap::Export::kProbability
+                                                                      : OccupancyMap::Export::kTrinary);
+}
+
+uint64_t LikelihoodFieldSlam::memoryBytes() const {
+  return map_.memoryBytes() + points_.capacity() * sizeof(wheelchair_hw::Point2D);
+}
+
+}  // namespace slam_plugins

@@ -1,0 +1,325 @@
+#include "slam_plugins/particle_filter_slam.h"
+
+#include <algorithm>
+#include <cmath>
+#include <limits>
+
+#include "slam_plugins/random_stream.h"
+
+namespace slam_plugins {
+
+using wheelchair_hw::ConfigReader;
+using wheelchair_hw::OccupancyGrid;
+using wheelchair_hw::Pose2D;
+
+namespace {
+// Stream keys besides the particle index (which is < 10000).
+constexpr uint64_t kResamplingStream = 1ull << 32;
+}  // namespace
+
+ParticleFilterSlam::ParticleFilterSlam() : pool_(std::make_unique<WorkerPool>(1)) {}
+ParticleFilterSlam::~ParticleFilterSlam() = default;
+
+ParticleFilterSlam::Options ParticleFilterSlam::readOptions(const SlamConfig& config) {
+  const ConfigReader r = config.backendReader();
+  r.allowOnly({"hit", "miss", "min_log_odds", "max_log_odds", "occupied_threshold", "max_free_range", "max_distance",
+               "loss", "loss_scale", "max_iterations", "inlier_distance", "point_spacing", "max_points",
+               "min_inlier_fraction", "max_correction", "max_rotation_correction", "sigma_xy_per_m",
+               "sigma_xy_per_rad", "sigma_theta_per_m", "sigma_theta_per_rad", "likelihood_beams",
+               "resample_threshold", "track_scans", "map_export"});
+  Options o;
+  o.hit = r.number("hit", o.hit);
+  o.miss = r.number("miss", o.miss);
+  o.min_log_odds = r.number("min_log_odds", o.min_log_odds);
+  o.max_log_odds = r.number("max_log_odds", o.max_log_odds);
+  o.occupied_threshold = r.number("occupied_threshold", o.occupied_threshold);
+  o.max_free_range = r.number("max_free_range", o.max_free_range);
+  o.max_distance = r.number("max_distance", o.max_distance);
+  o.loss = r.text("loss", o.loss);
+  o.loss_scale = r.number("loss_scale", o.loss_scale);
+  o.max_iterations = r.integer("max_iterations", o.max_iterations);
+  o.inlier_distance = r.number("inlier_distance", o.inlier_distance);
+  o.point_spacing = r.number("point_spacing", o.point_spacing);
+  o.max_points = r.integer("max_points", o.max_points);
+  o.min_inlier_fraction = r.number("min_inlier_fraction", o.min_inlier_fraction);
+  o.max_correction = r.number("max_correction", o.max_correction);
+  o.max_rotation_correction = r.number("max_rotation_correction", o.max_rotation_correction);
+  o.sigma_xy_per_m = r.number("sigma_xy_per_m", o.sigma_xy_per_m);
+  o.sigma_xy_per_rad = r.number("sigma_xy_per_rad", o.sigma_xy_per_rad);
+  o.sigma_theta_per_m = r.number("sigma_theta_per_m", o.sigma_theta_per_m);
+  o.sigma_theta_per_rad = r.number("sigma_theta_per_rad", o.sigma_theta_per_rad);
+  o.likelihood_beams = r.number("likelihood_beams", o.likelihood_beams);
+  o.resample_threshold = r.number("resample_threshold", o.resample_threshold);
+  o.track_scans = r.boolean("track_scans", o.track_scans);
+  o.map_export = r.text("map_export", o.map_export);
+
+  if (!(o.hit > 0.0)) r.fail("hit", "must be > 0");
+  if (!(o.miss < 0.0)) r.fail("miss", "must be < 0");
+  if (!(o.min_log_odds < 0.0)) r.fail("min_log_odds", "must be < 0");
+  if (!(o.max_log_odds > 0.0)) r.fail("max_log_odds", "must be > 0");
+  if (!(o.occupied_threshold >= 0.0 && o.occupied_threshold < o.max_log_odds)) {
+    r.fail("occupied_threshold", "must be in [0, max_log_odds)");
+  }
+  if (!(o.max_free_range >= 0.0)) r.fail("max_free_range", "must be >= 0");
+  const double res = config.options.resolution;
+  if (!(o.max_distance >= res && o.max_distance <= 126.0 * res)) {
+    r.fail("max_distance", "must be 1 to 126 cells of the map resolution");
+  }
+  RobustLoss::Kind kind;
+  if (!RobustLoss::parse(o.loss, kind)) r.fail("loss", "must be squared, huber, cauchy or tukey");
+  if (!(o.loss_scale > 0.0)) r.fail("loss_scale", "must be > 0");
+  if (o.max_iterations < 1 || o.max_iterations > 1000) r.fail("max_iterations", "must be in [1, 1000]");
+  if (!(o.inlier_distance > 0.0)) r.fail("inlier_distance", "must be > 0");
+  if (!(o.point_spacing >= 0.0)) r.fail("point_spacing", "must be >= 0");
+  if (o.max_points < 0) r.fail("max_points", "must be >= 0");
+  if (!(o.min_inlier_fraction >= 0.0 && o.min_inlier_fraction <= 1.0)) r.fail("min_inlier_fraction", "must be in [0, 1]");
+  if (!(o.max_correction > 0.0)) r.fail("max_correction", "must be > 0");
+  if (!(o.max_rotation_correction > 0.0)) r.fail("max_rotation_correction", "must be > 0");
+  if (!(o.sigma_xy_per_m >= 0.0)) r.fail("sigma_xy_per_m", "must be >= 0");
+  if (!(o.sigma_xy_per_rad >= 0.0)) r.fail("sigma_xy_per_rad", "must be >= 0");
+  if (!(o.sigma_theta_per_m >= 0.0)) r.fail("sigma_theta_per_m", "must be >= 0");
+  if (!(o.sigma_theta_per_rad >= 0.0)) r.fail("sigma_theta_per_rad", "must be >= 0");
+  if (!(o.likelihood_beams > 0.0)) r.fail("likelihood_beams", "must be > 0");
+  if (!(o.resample_threshold >= 0.0 && o.resample_threshold <= 1.0)) r.fail("resample_threshold", "must be in [0, 1]");
+  if (o.map_export != "trinary" && o.map_export != "probability") r.fail("map_export", "must be trinary or probability");
+  return o;
+}
+
+void ParticleFilterSlam::configureBackend(const SlamConfig& config) {
+  pf_options_ = readOptions(config);
+  const Options& o = pf_options_;
+  map_options_ = LikelihoodFieldMap::Options();
+  map_options_.occupancy.resolution = options().resolution;
+  map_options_.occupancy.hit = o.hit;
+  map_options_.occupancy.miss = o.miss;
+  map_options_.occupancy.min_log_odds = o.min_log_odds;
+  map_options_.occupancy.max_log_odds = o.max_log_odds;
+  map_options_.occupancy.occupied_threshold = o.occupied_threshold;
+  map_options_.occupancy.max_free_range = o.max_free_range;
+  map_options_.max_distance = o.max_distance;
+  ScanMatcher::Options s;
+  RobustLoss::parse(o.loss, s.loss.kind);
+  s.loss.scale = o.loss_scale;
+  s.max_iterations = o.max_iterations;
+  s.inlier_distance = o.inlier_distance;
+  matcher_ = ScanMatcher(s);
+  if (!pool_ || pool_->threads() != options().threads) pool_ = std::make_unique<WorkerPool>(options().threads);
+  seed_ = options().seed;
+  particles_.clear();
+  group_starts_.clear();
+  best_ = 0;
+  last_update_ = UpdateInfo();
+  stats_ = Stats();
+}
+
+bool ParticleFilterSlam::matchAcceptable(const ScanMatcher::Result& r, const Pose2D& from) const {
+  const Options& o = pf_options_;
+  const Pose2D& p = r.pose;
+  return r.points > 0 && std::isfinite(p.x) && std::isfinite(p.y) && std::isfinite(p.theta) &&
+         r.inlier_fraction >= o.min_inlier_fraction && std::hypot(p.x - from.x, p.y - from.y) <= o.max_correction &&
+         std::fabs(wheelchair_hw::normalizeAngle(p.theta - from.theta)) <= o.max_rotation_correction;
+}
+
+void ParticleFilterSlam::start(const PointCloud& cloud, const Pose2D& pose) {
+  Particle first;
+  first.pose = pose;
+  first.map = LikelihoodFieldMap(map_options_);
+  first.map.insert(cloud, pose);
+  first.path.push(pose);
+  // Every particle starts as the same hypothesis: one map, shared.
+  particles_.assign(static_cast<std::size_t>(options().particles), first);
+  group_starts_.clear();
+  best_ = 0;
+  ++stats_.inserts;
+}
+
+void ParticleFilterSlam::propose(std::size_t i, const Pose2D& delta, Proposal& out) {
+  const Options& o = pf_options_;
+  Particle& p = particles_[i];  // each call writes its own particle only
+  RandomStream rng(seed_, stats_.updates, i);
+  // Motion: the odometry increment with noise that grows with the motion.
+  const double trans = std::hypot(delta.x, delta.y), rot = std::fabs(delta.theta);
+  const double sigma_xy = o.sigma_xy_per_m * trans + o.sigma_xy_per_rad * rot;
+  const double sigma_theta = o.sigma_theta_per_m * trans + o.sigma_theta_per_rad * rot;
+  const Pose2D noisy(delta.x + rng.normal(sigma_xy), delta.y + rng.normal(sigma_xy),
+                     delta.theta + rng.normal(sigma_theta));
+  const Pose2D drawn = p.pose * noisy;
+  // Proposal: the drawn pose refined by matching the scan to the particle's map.
+  ScanMatcher::Result m = matcher_.match(p.map.field(), points_, drawn);
+  out.iterations = m.iterations;
+  out.refused = !matchAcceptable(m, drawn);
+  if (out.refused) m = matcher_.evaluate(p.map.field(), points_, drawn);
+  p.pose = m.pose;
+  // Weight: the likelihood of the scan at that pose.
+  const double n = std::max<double>(1.0, static_cast<double>(m.points));
+  const double k2 = o.loss_scale * o.loss_scale;
+  p.log_weight += -m.cost / (2.0 * k2) * (o.likelihood_beams / n);
+}
+
+double ParticleFilterSlam::normalizeWeights() {
+  double max_log = -std::numeric_limits<double>::infinity();
+  for (const Particle& p : particles_) max_log = std::max(max_log, p.log_weight);
+  double sum = 0.0;
+  for (Particle& p : particles_) {
+    p.log_weight -= max_log;  // keeps the log weights near 0 between resamplings
+    sum += std::exp(p.log_weight);
+  }
+  double sum_sq = 0.0;
+  for (const Particle& p : particles_) {
+    const double w = std::exp(p.log_weight) / sum;
+    sum_sq += w * w;
+  }
+  return sum_sq > 0.0 ? 1.0 / sum_sq : 0.0;
+}
+
+void ParticleFilterSlam::resample() {
+  const std::size_t n = particles_.size();
+  std::vector<double> w(n);
+  double sum = 0.0;
+  for (std::size_t i = 0; i < n; ++i) sum += (w[i] = std::exp(particles_[i].log_weight));
+  // Systematic resampling: one uniform offset, n equally spaced pointers.
+  RandomStream rng(seed_, stats_.updates, kResamplingStream);
+  const double step = sum / static_cast<double>(n);
+  double pointer = rng.uniform() * step, cumulative = w[0];
+  std::vector<std::size_t> copies(n, 0);
+  std::size_t i = 0;
+  for (std::size_t k = 0; k < n; ++k) {
+    while (pointer > cumulative && i + 1 < n) cumulative += w[++i];
+    ++copies[i];
+    pointer += step;
+  }
+  // The best particle always survives: its weight is at least the mean.
+  std::vector<Particle> next;
+  next.reserve(n);
+  group_starts_.clear();
+  std::size_t new_best = 0;
+  for (std::size_t j = 0; j < n; ++j) {
+    if (copies[j] == 0) continue;
+    if (j == best_) new_best = next.size();
+    group_starts_.push_back(next.size());
+    for (std::size_t c = 1; c < copies[j]; ++c) next.push_back(particles_[j]);
+    next.push_back(std::move(particles_[j]));
+  }
+  if (copies[best_] == 0) new_best = 0;  // (cannot happen; for safety)
+  for (Particle& p : next) p.log_weight = 0.0;
+  particles_.swap(next);
+  best_ = new_best;
+  ++stats_.resamplings;
+}
+
+// Inserts the scan into every particle's map and appends its pose to its path.
+void ParticleFilterSlam::insertScan(const PointCloud& cloud) {
+  const std::size_t n = particles_.size();
+  // Copies of one parent have the same pose and map: insert once, share the result.
+  std::vector<std::size_t> starts = group_starts_;
+  if (starts.empty()) {
+    starts.resize(n);
+    for (std::size_t i = 0; i < n; ++i) starts[i] = i;
+  }
+  starts.push_back(n);
+  const std::size_t groups = starts.size() - 1;
+  // The other members drop their map first, so that the one inserting holds
+  // the tiles alone and need not clone them.
+  for (std::size_t g = 0; g < groups; ++g) {
+    for (std::size_t i = starts[g] + 1; i < starts[g + 1]; ++i) particles_[i].map = LikelihoodFieldMap(map_options_);
+  }
+  flips_.assign(groups, 0);
+  pool_->run(groups, [&](std::size_t g) {
+    Particle& p = particles_[starts[g]];
+    flips_[g] = p.map.insert(cloud, p.pose);
+  });
+  for (std::size_t f : flips_) stats_.cell_flips += f;
+  for (std::size_t g = 0; g < groups; ++g) {
+    Particle& first = particles_[starts[g]];
+    first.path.push(first.pose);
+    for (std::size_t i = starts[g] + 1; i < starts[g + 1]; ++i) {
+      particles_[i].map = first.map;
+      particles_[i].path = first.path;
+    }
+  }
+  stats_.inserts += groups;
+  last_update_.inserted = groups;
+}
+
+Pose2D ParticleFilterSlam::integrate(const PointCloud& cloud, const Pose2D& predicted, const Pose2D& odometry) {
+  last_update_ = UpdateInfo();
+  if (particles_.empty()) {
+    start(cloud, predicted);
+    ++stats_.updates;
+    last_update_.update = stats_.updates;
+    last_update_.neff = static_cast<double>(particles_.size());
+    last_update_.inserted = 1;
+    last_odometry_ = odometry;
+    last_estimate_ = predicted;
+    return predicted;
+  }
+  const Pose2D delta = options().use_odometry ? last_odometry_.between(odometry) : last_estimate_.between(predicted);
+  ScanMatcher::collectPoints(cloud, pf_options_.point_spacing, static_cast<std::size_t>(pf_options_.max_points),
+                             points_);
+
+  // Every particle samples and matches (in parallel: each writes its own particle).
+  const std::size_t n = particles_.size();
+  proposals_.assign(n, Proposal());
+  pool_->run(n, [&](std::size_t i) { propose(i, delta, proposals_[i]); });
+  for (const Proposal& p : proposals_) {
+    last_update_.refused += p.refused ? 1 : 0;
+    stats_.match_iterations += static_cast<uint64_t>(p.iterations);
+  }
+  stats_.matches += n;
+  stats_.refused += static_cast<uint64_t>(last_update_.refused);
+
+  const double neff = normalizeWeights();
+  best_ = 0;
+  for (std::size_t i = 1; i < n; ++i) {
+    if (particles_[i].log_weight > particles_[best_].log_weight) best_ = i;
+  }
+  last_update_.neff = neff;
+  group_starts_.clear();
+  if (neff < pf_options_.resample_threshold * static_cast<double>(n)) {
+    resample();
+    last_update_.resampled = true;
+  }
+  insertScan(cloud);  // and extends the paths
+
+  ++stats_.updates;
+  last_update_.update = stats_.updates;
+  last_update_.best = best_;
+  last_odometry_ = odometry;
+  last_estimate_ = particles_[best_].pose;
+  return last_estimate_;
+}
+
+Pose2D ParticleFilterSlam::track(const PointCloud& cloud, const Pose2D& predicted, const Pose2D&) {
+  const bool match = pf_options_.track_scans || !options().use_odometry;
+  if (!match || particles_.empty()) return predicted;
+  ScanMatcher::collectPoints(cloud, pf_options_.point_spacing, static_cast<std::size_t>(pf_options_.max_points),
+                             points_);
+  const ScanMatcher::Result m = matcher_.match(particles_[best_].map.field(), points_, predicted);
+  return matchAcceptable(m, predicted) ? m.pose : predicted;
+}
+
+std::vector<Pose2D> ParticleFilterSlam::revisedKeyframes() const {
+  if (particles_.empty()) return onlineKeyframes();
+  return particles_[best_].path.poses();
+}
+
+OccupancyGrid ParticleFilterSlam::map() const {
+  if (particles_.empty()) return OccupancyGrid(0, 0, options().resolution, 0.0, 0.0);
+  return particles_[best_].map.toOccupancyGrid(pf_options_.map_export == "probability"
+                                                    ? OccupancyMap::Export::kProbability
+                                                    : OccupancyMap::Export::kTrinary);
+}
+
+uint64_t ParticleFilterSlam::memoryBytes() const {
+  std::size_t bytes = sizeof(*this) + points_.capacity() * sizeof(wheelchair_hw::Point2D);
+  std::vector<const ParticlePath*> paths;
+  paths.reserve(particles_.size());
+  for (const Particle& p : particles_) {
+    bytes += sizeof(Particle) + p.map.memoryBytes();  // shared tiles are split among their holders
+    paths.push_back(&p.path);
+  }
+  bytes += ParticlePath::countNodes(paths) * ParticlePath::kNodeBytes;
+  return bytes;
+}
+
+}  // namespace slam_plugins

@@ -1,0 +1,240 @@
+#include "slam_plugins/scan_matcher.h"
+
+#include <Eigen/Cholesky>
+#include <Eigen/LU>
+#include <algorithm>
+#include <cmath>
+#include <limits>
+
+namespace slam_plugins {
+
+using wheelchair_hw::Point2D;
+using wheelchair_hw::Pose2D;
+
+void ScanMatcher::collectPoints(const PointCloud& cloud, double min_spacing, std::size_t max_points,
+                                std::vector<Point2D>& out) {
+  out.clear();
+  const double min_sq = min_spacing * min_spacing;
+  for (const PointCloud::Group& g : cloud.groups) {
+    bool first = true;
+    Point2D last;
+    for (const Point2D& p : g.hits) {
+      if (!first && min_sq > 0.0) {
+        const double dx = p.x - last.x, dy = p.y - last.y;
+        if (dx * dx + dy * dy < min_sq) continue;
+      }
+      out.push_back(p);
+      last = p;
+      first = false;
+    }
+  }
+  if (max_points > 0 && out.size() > max_points) {
+    const std::size_t n = out.size();
+    for (std::size_t k = 0; k < max_points; ++k) out[k] = out[k * n / max_points];
+    out.resize(max_points);
+  }
+}
+
+void ScanMatcher::accumulate(const DistanceField& field, const std::vector<Point2D>& points, const Pose2D& pose,
+                             const Prior* prior, Normal& n) const {
+  const double c = std::cos(pose.theta), s = std::sin(pose.theta);
+  const RobustLoss& loss = options_.loss;
+  const double inlier = options_.inlier_distance;
+  double h00 = 0, h01 = 0, h02 = 0, h11 = 0, h12 = 0, h22 = 0, g0 = 0, g1 = 0, g2 = 0;
+  double cost = 0, inliers = 0, wsq = 0, wsum = 0;
+  const bool cauchy = loss.kind == RobustLoss::Kind::kCauchy;
+  const double k2 = loss.scale * loss.scale, inv_k2 = 1.0 / k2;
+  double product = 1.0, log_sum = 0.0;
+  for (const Point2D& p : points) {
+    const double rx = c * p.x - s * p.y, ry = s * p.x + c * p.y;
+    double gx, gy;
+    const double r = field.interpolate(pose.x + rx, pose.y + ry, &gx, &gy);
+    const double jt = gy * rx - gx * ry;  // d r / d θ
+    const double w = loss.weight(r);
+    if (cauchy) {
+      // Σ log(1 + r²/k²) as the log of a product: one log per many points.
+      product *= 1.0 + r * r * inv_k2;
+      if (product > 1e200) {
+        log_sum += std::log(product);
+        product = 1.0;
+      }
+    } else {
+      cost += loss.cost(r);
+    }
+    inliers += r < inlier ? 1.0 : 0.0;
+    const double wgx = w * gx, wgy = w * gy, wjt = w * jt;
+    h00 += wgx * gx;
+    h01 += wgx * gy;
+    h02 += wgx * jt;
+    h11 += wgy * gy;
+    h12 += wgy * jt;
+    h22 += wjt * jt;
+    g0 += wgx * r;
+    g1 += wgy * r;
+    g2 += wjt * r;
+    wsq += w * r * r;
+    wsum += w;
+  }
+  if (cauchy) cost = k2 * (log_sum + std::log(product));
+  n.h << h00, h01, h02, h01, h11, h12, h02, h12, h22;
+  n.g << g0, g1, g2;
+  n.cost = cost;
+  n.inliers = inliers;
+  n.weighted_squares = wsq;
+  n.weights = wsum;
+  if (prior) {
+    const Eigen::Vector3d e(pose.x - prior->pose.x, pose.y - prior->pose.y,
+                            wheelchair_hw::normalizeAngle(pose.theta - prior->pose.theta));
+    const Eigen::Vector3d oe = prior->information * e;
+    n.cost += e.dot(oe);
+    n.g += oe;
+  }
+}
+
+double ScanMatcher::searchScore(const DistanceField& field, const std::vector<Point2D>& points, const Pose2D& pose,
+                                int stride, const Prior* prior) const {
+  // Geman-McClure, k² r² / (k² + r²): bounded like the matching loss, no log.
+  const double c = std::cos(pose.theta), s = std::sin(pose.theta);
+  const double k2 = options_.loss.scale * options_.loss.scale;
+  double sum = 0.0;
+  for (std::size_t i = 0; i < points.size(); i += static_cast<std::size_t>(stride)) {
+    const Point2D& p = points[i];
+    const double r = field.interpolate(pose.x + c * p.x - s * p.y, pose.y + s * p.x + c * p.y);
+    const double r2 = r * r;
+    sum += k2 * r2 / (k2 + r2);
+  }
+  if (prior) {
+    const Eigen::Vector3d e(pose.x - prior->pose.x, pose.y - prior->pose.y,
+                            wheelchair_hw::normalizeAngle(pose.theta - prior->pose.theta));
+    sum += e.dot(prior->information * e) / static_cast<double>(stride);
+  }
+  return sum;
+}
+
+void ScanMatcher::finish(const Normal& n, std::size_t points, Result& r) const {
+  r.points = static_cast<int>(points);
+  r.cost = n.cost;
+  r.inlier_fraction = points > 0 ? n.inliers / static_cast<double>(points) : 0.0;
+  r.information = n.h;
+  const double a = n.h(0, 0), b = n.h(0, 1), d = n.h(1, 1);
+  const double half = 0.5 * (a - d);
+  r.min_translation_information = 0.5 * (a + d) - std::sqrt(half * half + b * b);
+  r.covariance.setZero();
+  const double det = n.h.determinant();
+  if (std::isfinite(det) && det > 1e-12) {
+    const double variance = n.weighted_squares / std::max(1.0, n.weights - 3.0);
+    r.covariance = n.h.inverse() * variance;
+  }
+}
+
+ScanMatcher::Result ScanMatcher::evaluate(const DistanceField& field, const std::vector<Point2D>& points,
+                                          const Pose2D& pose) const {
+  Normal n;
+  accumulate(field, points, pose, nullptr, n);
+  Result r;
+  r.pose = pose;
+  r.converged = true;
+  finish(n, points.size(), r);
+  return r;
+}
+
+ScanMatcher::Result ScanMatcher::match(const DistanceField& field, const std::vector<Point2D>& points,
+                                       const Pose2D& initial, const Prior* prior) const {
+  return match(field, points, std::vector<Pose2D>{initial}, prior);
+}
+
+ScanMatcher::Result ScanMatcher::match(const DistanceField& field, const std::vector<Point2D>& points,
+                                       const std::vector<Pose2D>& starts, const Prior* prior) const {
+  Result r;
+  if (starts.empty()) return r;
+  Pose2D pose = starts.front();
+  r.pose = pose;
+  const bool search = options_.rotation_search > 0.0 && options_.rotation_search_step > 0.0;
+  const int stride = std::max(1, options_.search_stride);
+  bool skip = false;
+  if ((search || starts.size() > 1) && !points.empty() && options_.search_skip_score > 0.0) {
+    // The first start already fits as well as a converged match usually does: no search.
+    const double n = std::ceil(static_cast<double>(points.size()) / stride);
+    const double k2 = options_.loss.scale * options_.loss.scale;
+    skip = searchScore(field, points, starts.front(), stride, nullptr) <= options_.search_skip_score * k2 * n;
+  }
+  if ((search || starts.size() > 1) && !points.empty() && !skip) {
+    const double fine = options_.rotation_search_step, coarse = 2.0 * fine;
+    const int steps = search ? static_cast<int>(std::floor(options_.rotation_search / coarse + 1e-9)) : 0;
+    double best = std::numeric_limits<double>::infinity();
+    for (std::size_t i = 0; i < starts.size(); ++i) {
+      // A later start must beat the best so far by start_margin.
+      const double keep = i == 0 ? 1.0 : 1.0 - options_.start_margin;
+      double best_here = std::numeric_limits<double>::infinity();
+      double best_offset = 0.0;
+      auto consider = [&](double offset) {
+        const Pose2D candidate(starts[i].x, starts[i].y, wheelchair_hw::normalizeAngle(starts[i].theta + offset));
+        const double c = searchScore(field, points, candidate, stride, prior);
+        if (c < best_here) {
+          best_here = c;
+          best_offset = offset;
+        }
+      };
+      // Coarse headings in the order 0, -1, +1, -2, ... (ties keep the
+      // smaller turn), then the fine neighbours of the best.
+      for (int j = 0; j <= 2 * steps; ++j) consider(((j % 2 == 1) ? -(j + 1) / 2 : j / 2) * coarse);
+      if (steps > 0) {
+        const double centre = best_offset;
+        consider(centre - fine);
+        consider(centre + fine);
+      }
+      if (best_here < best * keep) {
+        best = best_here;
+        pose = Pose2D(starts[i].x, starts[i].y, wheelchair_hw::normalizeAngle(starts[i].theta + best_offset));
+        r.start = static_cast<int>(i);
+      }
+    }
+  }
+  Normal now;
+  accumulate(field, points, pose, prior, now);
+  if (points.empty()) {
+    finish(now, 0, r);
+    return r;
+  }
+  const int start = r.start;
+  double lambda = options_.initial_damping;
+  Normal next;
+  for (int it = 0; it < options_.max_iterations; ++it) {
+    r.iterations = it + 1;
+    Eigen::Matrix3d h = now.h;
+    if (prior) h += prior->information;
+    for (int k = 0; k < 3; ++k) h(k, k) += lambda * std::max(h(k, k), 1e-9) + 1e-12;
+    const Eigen::Vector3d step = h.ldlt().solve(-now.g);
+    if (!step.allFinite()) break;
+    const Pose2D candidate(pose.x + step(0), pose.y + step(1), wheelchair_hw::normalizeAngle(pose.theta + step(2)));
+    accumulate(field, points, candidate, prior, next);
+    const bool small = std::hypot(step(0), step(1)) < options_.translation_tolerance &&
+                       std::fabs(step(2)) < options_.rotation_tolerance;
+    if (next.cost <= now.cost) {
+      pose = candidate;
+      std::swap(now, next);
+      lambda = std::max(lambda * 0.1, 1e-9);
+      if (small) {
+        r.converged = true;
+        break;
+      }
+    } else {
+      if (small) {
+        r.converged = true;  // at a minimum to within the tolerance
+        break;
+      }
+      lambda *= 10.0;
+      if (lambda > 1e4) {
+        r.converged = true;  // no step improves: a (local) minimum
+        break;
+      }
+    }
+  }
+  r.pose = pose;
+  r.start = start;
+  finish(now, points.size(), r);
+  // The prior is not part of the reported information (it describes the scan).
+  return r;
+}
+
+}  // namespace slam_plugins
