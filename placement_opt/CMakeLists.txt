@@ -22,7 +22,8 @@ pkg_check_modules(SQLITE3 REQUIRED sqlite3)
 find_package(Threads REQUIRED)
 find_package(Eigen3 REQUIRED)
 include_directories(${EIGEN3_INCLUDE_DIR})
-target_link_libraries(placement_core ${wheelchair_hw_LIBRARIES} ${SQLITE3_LIBRARIES} Threads::Threads)
+target_link_libraries(placement_core ${wheelchair_hw_LIBRARIES} ${wheelchair_sim_LIBRARIES} ${slam_plugins_LIBRARIES}
+  ${SQLITE3_LIBRARIES} Threads::Threads)
 
 # The optimisers compared at equal budgets on the analytic objective (ROS-free).
 add_executable(optimiser_bench tools/optimiser_bench_main.cpp)
@@ -34,3 +35,7 @@ if(CATKIN_ENABLE_TESTING)
   target_link_libraries(test_placement_core placement_core gtest_main)
   target_sources(test_placement_core PRIVATE test/test_search_optimisers.cpp)
 endif()
+
+# --- tools ---
+add_executable(evaluate tools/evaluate_main.cpp)
+target_link_libraries(evaluate placement_core)
