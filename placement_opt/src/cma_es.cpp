@@ -149,8 +149,10 @@ class Encoding {
     const double length = space_.model().perimeter.length();
     const double s_step = space_.options().s_step;
     std::vector<SensorGene> snapped;
+    std::vector<double> folded_yaw;
     for (int i = 0; i < sensors; ++i) {
-      SensorGene g = snapGene(genes[i]);
+      double yaw = 0.0;
+      SensorGene g = place(genes[i], genes[i].s, yaw);
       auto collides = [&](const SensorGene& h) {
         for (const SensorGene& e : snapped) {
           if (std::llround(e.s * 1e6) == std::llround(h.s * 1e6)) return true;
@@ -166,11 +168,11 @@ class Encoding {
         bool placed = false;
         for (int k = 1; k <= space_.perimeterSlots() && !placed; ++k) {
           for (double d : {dir, -dir}) {
-            SensorGene h = genes[i];
-            h.s = wrap(g.s + d * k * s_step, length);
-            h = snapGene(h);
+            double y = 0.0;
+            const SensorGene h = place(genes[i], wrap(g.s + d * k * s_step, length), y);
             if (!collides(h)) {
               g = h;
+              yaw = y;
               placed = true;
               break;
             }
@@ -179,16 +181,39 @@ class Encoding {
         if (!placed) return false;
       }
       snapped.push_back(g);
+      folded_yaw.push_back(yaw);
     }
     const Eigen::VectorXd grid = encode(snapped);
     distance = 0.0;
-    for (int j = 0; j < dims(); ++j) distance += std::pow(difference(j, x[j], grid[j]), 2);
+    for (int j = 0; j < dims(); ++j) {
+      const Coordinate& c = coordinates_[j];
+      const double d = c.variable == kYaw ? (folded_yaw[c.sensor] - snapped[c.sensor].yaw_deg) / c.step
+                                          : difference(j, x[j], grid[j]);
+      distance += d * d;
+    }
     state.sensors = snapped;
     state.canonicalize();
     return space_.check(state).empty();
   }
 
  private:
+  // The gene on the grids at perimeter coordinate s (snapped). Its orientation
+  // is first folded into the side's limits, so that the part of the circle
+  // the side does not allow maps continuously onto the part it does (no
+  // plateau where every sample is clamped to one limit); `yaw` is the folded value.
+  SensorGene place(SensorGene g, double s, double& yaw) const {
+    g.s = s;
+    g.s = snapGene(g).s;
+    double lo, hi;
+    space_.yawLimits(g.s, lo, hi);
+    const double width = hi - lo;
+    double u = wrap(g.yaw_deg - lo, 360.0);
+    if (u > width && width < 360.0) u = width * (360.0 - u) / (360.0 - width);
+    if (space_.options().free_yaw) g.yaw_deg = lo + u;
+    yaw = g.yaw_deg;
+    return snapGene(g);
+  }
+
   SensorGene snapGene(const SensorGene& g) const {
     PlacementState one;
     one.sensors = {g};

@@ -27,9 +27,11 @@ std::string PlacementState::key() const {
   c.canonicalize();
   std::string out;
   char buf[160];
+  // -0.0 (what rounding a small negative gives) and 0.0 are one value: one key.
+  auto clean = [](double v) { return std::fabs(v) < 5e-7 ? 0.0 : v; };
   for (const SensorGene& g : c.sensors) {
-    std::snprintf(buf, sizeof(buf), "%s%.6f,%.6f,%.6f,%.6f,%.6f,%.6f", out.empty() ? "" : ";", g.s, g.yaw_deg,
-                  g.fov_deg, g.range_m, g.z_m, g.beams_per_deg);
+    std::snprintf(buf, sizeof(buf), "%s%.6f,%.6f,%.6f,%.6f,%.6f,%.6f", out.empty() ? "" : ";", clean(g.s),
+                  clean(g.yaw_deg), clean(g.fov_deg), clean(g.range_m), clean(g.z_m), clean(g.beams_per_deg));
     out += buf;
   }
   return out;

@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cmath>
 #include <limits>
+#include <numeric>
 #include <random>
 
 #include "placement_opt/search_session.h"
@@ -14,7 +15,18 @@ void SimulatedAnnealing::run(const StateSpace& space, Evaluator& evaluator, uint
   std::uniform_real_distribution<double> uniform(0.0, 1.0);
   SearchSession session(evaluator, trace);
   const Options& o = options_;
-  const std::size_t batch = static_cast<std::size_t>(std::max(1, o.batch));
+  const std::size_t max_batch = static_cast<std::size_t>(std::max(1, o.batch));
+  // The recent acceptances (1) and rejections (0), for the batch size.
+  std::vector<int> recent;
+  std::size_t recent_next = 0;
+  auto note = [&](bool accepted) {
+    if (recent.size() < 20) {
+      recent.push_back(accepted);
+    } else {
+      recent[recent_next] = accepted;
+      recent_next = (recent_next + 1) % recent.size();
+    }
+  };
   const double final_ratio = std::min(0.999, std::max(1e-12, o.final_ratio));
   const double cooling = std::pow(final_ratio, 1.0 / std::max(1, o.cycle_steps));
 
@@ -54,6 +66,12 @@ void SimulatedAnnealing::run(const StateSpace& space, Evaluator& evaluator, uint
   double best_at_cycle_start = f_best;
 
   while (!session.exhausted() && !session.idle()) {
+    // About one accepted move per batch: 1 / the recent acceptance rate, at most `batch`.
+    std::size_t batch = max_batch;
+    if (!recent.empty()) {
+      const double rate = std::accumulate(recent.begin(), recent.end(), 0.0) / recent.size();
+      if (rate > 0.0) batch = std::min(max_batch, static_cast<std::size_t>(std::max(1.0, std::round(1.0 / rate))));
+    }
     std::vector<PlacementState> proposals = space.neighbours(current);
     std::shuffle(proposals.begin(), proposals.end(), rng);
     if (proposals.size() > batch) proposals.resize(batch);
@@ -65,6 +83,7 @@ void SimulatedAnnealing::run(const StateSpace& space, Evaluator& evaluator, uint
       if (t0 == 0.0 && delta > 0.0 && std::isfinite(delta)) uphill.push_back(delta);
       const bool accept = delta <= 0.0 || (t > 0.0 && std::isfinite(delta) && u < std::exp(-delta / t));
       if (t0 > 0.0) t *= cooling;
+      note(accept);
       if (!accept) {
         ++rejected;
         continue;

@@ -6,7 +6,10 @@
 //
 //   optimiser_bench [--budget 500] [--seeds 5] [--first-seed 1] [--sensors 1]
 //                   [--noise 0] [--noise-seed 1] [--tolerance 0.01]
-//                   [--workers 1] [--optimisers a,b,...]
+//                   [--workers 1] [--optimisers a,b,...] [--set NAME.OPTION=VALUE ...]
+//
+// --set changes one field of an optimiser's Options (e.g. --set
+// cma_es.population=12, --set genetic.population=24); it may be repeated.
 //
 // The noise is a fixed Gaussian offset per state (a hash of its key): like
 // the SLAM objective with common random numbers, a state scores the same
@@ -20,6 +23,7 @@
 #include <iostream>
 #include <limits>
 #include <map>
+#include <memory>
 #include <set>
 #include <sstream>
 #include <stdexcept>
@@ -28,7 +32,12 @@
 
 #include "analytic_objective.h"
 #include "placement_opt/batch_evaluator.h"
+#include "placement_opt/cma_es.h"
+#include "placement_opt/genetic_algorithm.h"
+#include "placement_opt/hill_climber.h"
 #include "placement_opt/optimiser.h"
+#include "placement_opt/simulated_annealing.h"
+#include "placement_opt/tabu_search.h"
 #include "placement_opt/state_space.h"
 
 using namespace placement_opt;
@@ -44,7 +53,70 @@ struct Config {
   double tolerance = 0.01;
   int workers = 1;
   std::vector<std::string> optimisers;
+  std::map<std::string, std::map<std::string, double>> settings;  // optimiser -> option -> value
 };
+
+// An optimiser with the --set options applied; throws std::invalid_argument on an unknown option.
+std::unique_ptr<Optimiser> makeOptimiser(const std::string& name, const std::map<std::string, double>& set) {
+  auto apply = [&](auto& options, const std::map<std::string, double*>& doubles,
+                   const std::map<std::string, int*>& ints, const std::map<std::string, bool*>& bools) {
+    for (const auto& kv : set) {
+      if (doubles.count(kv.first)) {
+        *doubles.at(kv.first) = kv.second;
+      } else if (ints.count(kv.first)) {
+        *ints.at(kv.first) = static_cast<int>(std::lround(kv.second));
+      } else if (bools.count(kv.first)) {
+        *bools.at(kv.first) = kv.second != 0.0;
+      } else {
+        throw std::invalid_argument("optimiser '" + name + "' has no option '" + kv.first + "'");
+      }
+    }
+    return options;
+  };
+  if (name == "hill_climber") {
+    HillClimber::Options o;
+    return std::make_unique<HillClimber>(
+        apply(o, {}, {{"restarts", &o.restarts}}, {{"stop_after_restarts", &o.stop_after_restarts}}));
+  }
+  if (name == "simulated_annealing") {
+    SimulatedAnnealing::Options o;
+    return std::make_unique<SimulatedAnnealing>(apply(
+        o,
+        {{"initial_acceptance", &o.initial_acceptance}, {"final_ratio", &o.final_ratio},
+         {"reheat_ratio", &o.reheat_ratio}},
+        {{"batch", &o.batch}, {"calibration_moves", &o.calibration_moves}, {"cycle_steps", &o.cycle_steps},
+         {"stall_steps", &o.stall_steps}, {"reheats_per_restart", &o.reheats_per_restart}},
+        {}));
+  }
+  if (name == "genetic") {
+    GeneticAlgorithm::Options o;
+    return std::make_unique<GeneticAlgorithm>(apply(
+        o,
+        {{"crossover_rate", &o.crossover_rate}, {"mutation_rate", &o.mutation_rate}, {"extra_step", &o.extra_step},
+         {"gene_reset_rate", &o.gene_reset_rate}},
+        {{"population", &o.population}, {"elites", &o.elites}, {"tournament", &o.tournament},
+         {"clone_retries", &o.clone_retries}, {"stall_generations", &o.stall_generations}},
+        {}));
+  }
+  if (name == "tabu") {
+    TabuSearch::Options o;
+    return std::make_unique<TabuSearch>(apply(
+        o, {},
+        {{"tenure", &o.tenure}, {"tenure_spread", &o.tenure_spread}, {"stall_steps", &o.stall_steps},
+         {"sample", &o.sample}},
+        {}));
+  }
+  if (name == "cma_es") {
+    CmaEs::Options o;
+    return std::make_unique<CmaEs>(apply(
+        o, {{"initial_std", &o.initial_std}, {"margin", &o.margin}},
+        {{"population", &o.population}, {"stall_generations", &o.stall_generations},
+         {"idle_generations", &o.idle_generations}, {"max_population_doublings", &o.max_population_doublings}},
+        {{"bipop", &o.bipop}}));
+  }
+  if (!set.empty()) throw std::invalid_argument("optimiser '" + name + "' takes no --set options here");
+  return Optimiser::create(name);
+}
 
 void usage(const char* why) {
   std::cerr << "optimiser_bench: " << why << "\n"
@@ -74,6 +146,10 @@ Config parse(int argc, char** argv) {
         for (std::string name; std::getline(in, name, ',');) {
           if (!name.empty()) c.optimisers.push_back(name);
         }
+      } else if (a == "--set") {
+        const std::size_t dot = v.find('.'), eq = v.find('=');
+        if (dot == std::string::npos || eq == std::string::npos || eq < dot) usage("--set wants NAME.OPTION=VALUE");
+        c.settings[v.substr(0, dot)][v.substr(dot + 1, eq - dot - 1)] = std::stod(v.substr(eq + 1));
       } else {
         usage(("unknown option " + a).c_str());
       }
@@ -85,6 +161,11 @@ Config parse(int argc, char** argv) {
   if (c.sensors < 1 || c.sensors > 4) usage("--sensors must be 1 to 4");
   if (c.budget < 1) usage("--budget must be >= 1");
   if (c.optimisers.empty()) c.optimisers = Optimiser::names();
+  for (const auto& s : c.settings) {
+    if (std::find(c.optimisers.begin(), c.optimisers.end(), s.first) == c.optimisers.end()) {
+      usage(("--set for '" + s.first + "', which is not among the optimisers run").c_str());
+    }
+  }
   return c;
 }
 
@@ -193,7 +274,8 @@ int main(int argc, char** argv) {
       const uint64_t seed = cfg.first_seed + k;
       std::unique_ptr<Optimiser> optimiser;
       try {
-        optimiser = Optimiser::create(name);
+        const auto set = cfg.settings.find(name);
+        optimiser = makeOptimiser(name, set == cfg.settings.end() ? std::map<std::string, double>() : set->second);
       } catch (const std::invalid_argument& e) {
         std::cerr << "optimiser_bench: " << e.what() << "\n";
         return 2;

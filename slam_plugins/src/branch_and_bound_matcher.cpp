@@ -28,14 +28,21 @@ BranchAndBoundMatcher::Grid::Grid(const LikelihoodFieldMap& map, double sigma, i
   width_ = hi.x - lo.x + 1;
   height_ = hi.y - lo.y + 1;
 
-  // Base level: the score of every cell, from a table over the distances.
+  // Base level: the score of every cell, from a table over the distances
+  // (1/16 cell steps: far finer than the 1/255 score steps need).
   Level& base = level_[0];
   base.width = width_;
   base.height = height_;
-  base.cells.assign(static_cast<std::size_t>(width_) * height_, 0);
+  base.cells.assign(static_cast<std::size_t>(width_) * height_, far_score);
   const TileGrid<float>& distances = field.distances();
   constexpr int kTile = TileGrid<float>::kTileSize;
-  if (far_score > 0) std::fill(base.cells.begin(), base.cells.end(), far_score);
+  const double table_step = resolution_ / 16.0;
+  std::vector<uint8_t> table(static_cast<std::size_t>(field.maxDistance() / table_step) + 2);
+  for (std::size_t k = 0; k < table.size(); ++k) {
+    const double d = k * table_step;
+    table[k] = static_cast<uint8_t>(std::lround(255.0 * std::exp(-d * d * inv_two_sigma2)));
+  }
+  const double to_table = 1.0 / table_step;
   for (int ty = TileGrid<float>::tileOf(lo.y); ty <= TileGrid<float>::tileOf(hi.y); ++ty) {
     for (int tx = TileGrid<float>::tileOf(lo.x); tx <= TileGrid<float>::tileOf(hi.x); ++tx) {
       const float* t = distances.tileData(tx, ty);
@@ -43,18 +50,19 @@ BranchAndBoundMatcher::Grid::Grid(const LikelihoodFieldMap& map, double sigma, i
       for (int j = 0; j < kTile; ++j) {
         const int y = ty * kTile + j - lo.y;
         if (y < 0 || y >= height_) continue;
+        uint8_t* row = &base.cells[static_cast<std::size_t>(y) * width_];
         for (int i = 0; i < kTile; ++i) {
           const int x = tx * kTile + i - lo.x;
           if (x < 0 || x >= width_) continue;
-          const double d = t[j * kTile + i];
-          base.cells[static_cast<std::size_t>(y) * width_ + x] =
-              static_cast<uint8_t>(std::lround(255.0 * std::exp(-d * d * inv_two_sigma2)));
+          const std::size_t k = static_cast<std::size_t>(t[j * kTile + i] * to_table + 0.5);
+          row[x] = table[std::min(k, table.size() - 1)];
         }
       }
     }
   }
 
-  // Level h from level h-1, separably: first x, then y.
+  // Level h from level h-1, separably: first along x, then along y. Level h
+  // covers base coordinates [-pad_h, W) x [-pad_h, H); outside reads as 0.
   std::vector<uint8_t> tmp;
   for (int h = 1; h <= levels; ++h) {
     const int half = 1 << (h - 1);
@@ -63,22 +71,32 @@ BranchAndBoundMatcher::Grid::Grid(const LikelihoodFieldMap& map, double sigma, i
     l.pad = (1 << h) - 1;
     l.width = width_ + l.pad;
     l.height = height_ + l.pad;
-    // tmp: x over [-pad_h, W), y over [-pad_{h-1}, H).
-    const int tmp_height = height_ + prev.pad;
-    tmp.assign(static_cast<std::size_t>(l.width) * tmp_height, 0);
-    for (int y = -prev.pad; y < height_; ++y) {
-      uint8_t* row = &tmp[static_cast<std::size_t>(y + prev.pad) * l.width];
-      for (int x = -l.pad; x < width_; ++x) row[x + l.pad] = std::max(at(h - 1, x, y), at(h - 1, x + half, y));
+    // tmp(x, y) = max(prev(x, y), prev(x + half, y)) for x in [-pad_h, W), y in [-pad_{h-1}, H).
+    tmp.assign(static_cast<std::size_t>(l.width) * prev.height, 0);
+    for (int y = 0; y < prev.height; ++y) {
+      const uint8_t* in = &prev.cells[static_cast<std::size_t>(y) * prev.width];
+      uint8_t* out = &tmp[static_cast<std::size_t>(y) * l.width];
+      // prev column of base x is x + prev.pad; out column of base x is x + l.pad.
+      for (int x = -l.pad; x < width_; ++x) {
+        const int a = x + prev.pad, b = x + half + prev.pad;
+        const uint8_t va = (a >= 0 && a < prev.width) ? in[a] : 0;
+        const uint8_t vb = (b >= 0 && b < prev.width) ? in[b] : 0;
+        out[x + l.pad] = std::max(va, vb);
+      }
     }
+    // l(x, y) = max(tmp(x, y), tmp(x, y + half)); tmp row of base y is y + prev.pad.
     l.cells.assign(static_cast<std::size_t>(l.width) * l.height, 0);
-    auto tmp_at = [&](int x, int y) -> uint8_t {
-      const int iy = y + prev.pad;
-      if (iy < 0 || iy >= tmp_height) return 0;
-      return tmp[static_cast<std::size_t>(iy) * l.width + (x + l.pad)];
-    };
     for (int y = -l.pad; y < height_; ++y) {
-      uint8_t* row = &l.cells[static_cast<std::size_t>(y + l.pad) * l.width];
-      for (int x = -l.pad; x < width_; ++x) row[x + l.pad] = std::max(tmp_at(x, y), tmp_at(x, y + half));
+      const int a = y + prev.pad, b = y + half + prev.pad;
+      const uint8_t* ra = (a >= 0 && a < prev.height) ? &tmp[static_cast<std::size_t>(a) * l.width] : nullptr;
+      const uint8_t* rb = (b >= 0 && b < prev.height) ? &tmp[static_cast<std::size_t>(b) * l.width] : nullptr;
+      uint8_t* out = &l.cells[static_cast<std::size_t>(y + l.pad) * l.width];
+      if (ra && rb) {
+        for (int x = 0; x < l.width; ++x) out[x] = std::max(ra[x], rb[x]);
+      } else if (ra || rb) {
+        const uint8_t* r = ra ? ra : rb;
+        std::copy(r, r + l.width, out);
+      }
     }
   }
 }

@@ -27,7 +27,8 @@ GraphSlam::Options GraphSlam::readOptions(const SlamConfig& config) {
                "local_search_angular_step", "local_search_sigma", "local_search_point_spacing", "loop_closure", "loop_max_distance", "loop_linear_window",
                "loop_angular_window", "loop_angular_step", "loop_step_range", "loop_min_score", "loop_score_sigma",
                "loop_levels", "loop_sampling", "loop_point_spacing", "loop_max_points", "loop_min_inlier_fraction",
-               "loop_max_refinement", "loop_grid_cache", "sequential_sigma_xy", "sequential_sigma_theta",
+               "loop_max_refinement", "loop_grid_cache", "loop_track_nodes",
+               "loop_track_linear_window", "loop_track_angular_window", "sequential_sigma_xy", "sequential_sigma_theta",
                "submap_sigma_xy", "submap_sigma_theta", "loop_sigma_xy", "loop_sigma_theta", "loop_loss",
                "loop_loss_scale", "optimize_every", "optimizer_iterations", "final_iterations", "map_export"});
   Options o;
@@ -74,6 +75,9 @@ GraphSlam::Options GraphSlam::readOptions(const SlamConfig& config) {
   o.loop_min_inlier_fraction = r.number("loop_min_inlier_fraction", o.loop_min_inlier_fraction);
   o.loop_max_refinement = r.number("loop_max_refinement", o.loop_max_refinement);
   o.loop_grid_cache = r.integer("loop_grid_cache", o.loop_grid_cache);
+  o.loop_track_nodes = r.integer("loop_track_nodes", o.loop_track_nodes);
+  o.loop_track_linear_window = r.number("loop_track_linear_window", o.loop_track_linear_window);
+  o.loop_track_angular_window = r.number("loop_track_angular_window", o.loop_track_angular_window);
   o.sequential_sigma_xy = r.number("sequential_sigma_xy", o.sequential_sigma_xy);
   o.sequential_sigma_theta = r.number("sequential_sigma_theta", o.sequential_sigma_theta);
   o.submap_sigma_xy = r.number("submap_sigma_xy", o.submap_sigma_xy);
@@ -140,6 +144,11 @@ GraphSlam::Options GraphSlam::readOptions(const SlamConfig& config) {
   }
   if (!(o.loop_max_refinement > 0.0)) r.fail("loop_max_refinement", "must be > 0");
   if (o.loop_grid_cache < 1) r.fail("loop_grid_cache", "must be >= 1");
+  if (o.loop_track_nodes < 0) r.fail("loop_track_nodes", "must be >= 0 (0: off)");
+  if (!(o.loop_track_linear_window >= 0.0)) r.fail("loop_track_linear_window", "must be >= 0");
+  if (!(o.loop_track_angular_window >= 0.0 && o.loop_track_angular_window <= M_PI)) {
+    r.fail("loop_track_angular_window", "must be in [0, pi]");
+  }
   for (const char* k : {"sequential_sigma_xy", "sequential_sigma_theta", "submap_sigma_xy", "submap_sigma_theta",
                         "loop_sigma_xy", "loop_sigma_theta"}) {
     if (!(r.number(k, 1.0) > 0.0)) r.fail(k, "must be > 0");
@@ -188,6 +197,9 @@ void GraphSlam::configureBackend(const SlamConfig& config) {
   b.step_range = o.loop_step_range;
   b.min_score = o.loop_min_score;
   loop_matcher_ = BranchAndBoundMatcher(b);
+  b.linear_window = o.loop_track_linear_window;
+  b.angular_window = o.loop_track_angular_window;
+  track_matcher_ = BranchAndBoundMatcher(b);
 
   PoseGraphOptimizer::Options p;
   p.loss = o.loop_loss;
@@ -284,10 +296,14 @@ Pose2D GraphSlam::matchLocal(const PointCloud& cloud, const Pose2D& predicted) {
 }
 
 void GraphSlam::advance(const Pose2D& local, const Pose2D& odometry, double stamp) {
-  if (started_) {
+  // (Without odometry the base tracks a scan and may then integrate it: one step, not two.)
+  if (started_ && stamp > last_stamp_) {
     last_motion_ = last_local_.between(local);
     last_dt_ = stamp - last_stamp_;
     has_motion_ = true;
+  }
+  if (started_ && stamp == last_stamp_ && has_motion_) {
+    last_motion_ = last_motion_ * last_local_.between(local);  // the step's motion, re-matched
   }
   started_ = true;
   last_local_ = local;
@@ -390,12 +406,20 @@ void GraphSlam::searchLoops(const PointCloud& cloud, std::size_t node_index) {
   for (std::size_t j = 0; j < submaps_.size(); ++j) {
     SubmapSlot& slot = submaps_[j];
     if (!slot.submap->finished()) continue;
-    const Pose2D grid_to_global = slot.submap->gridToFrame(graph_.pose(slot.vertex));
-    const Pose2D initial = grid_to_global.inverse() * global;  // the scan in the submap's grid frame
-    if (slot.submap->distanceToScans({initial.x, initial.y}) > o.loop_max_distance) continue;
-    slot.sampler += o.loop_sampling;
-    if (slot.sampler < 1.0) continue;
-    slot.sampler -= 1.0;
+    // The scan in the submap's grid frame: from a recent closure and local
+    // motion since (tracking), else from the graph's current estimates.
+    const bool tracking = o.loop_track_nodes > 0 && slot.closure_node < node_index &&
+                          node_index - slot.closure_node <= static_cast<std::size_t>(o.loop_track_nodes);
+    Pose2D initial;
+    if (tracking) {
+      initial = slot.closure_pose * nodes_[slot.closure_node].local.between(node.local);
+    } else {
+      initial = slot.submap->gridToFrame(graph_.pose(slot.vertex)).inverse() * global;
+      if (slot.submap->distanceToScans({initial.x, initial.y}) > o.loop_max_distance) continue;
+      slot.sampler += o.loop_sampling;
+      if (slot.sampler < 1.0) continue;
+      slot.sampler -= 1.0;
+    }
 
     if (!thinned) {
       ScanMatcher::collectPoints(cloud, o.loop_point_spacing, static_cast<std::size_t>(o.loop_max_points), loop_points_);
@@ -403,7 +427,8 @@ void GraphSlam::searchLoops(const PointCloud& cloud, std::size_t node_index) {
       thinned = true;
     }
     if (loop_points_.empty()) return;
-    const BranchAndBoundMatcher::Result found = loop_matcher_.match(searchGrid(j), loop_points_, initial);
+    const BranchAndBoundMatcher::Result found =
+        (tracking ? track_matcher_ : loop_matcher_).match(searchGrid(j), loop_points_, initial);
     ++stats_.loop_searches;
     stats_.loop_evaluated += found.evaluated;
     if (!found.found) continue;
@@ -425,6 +450,9 @@ void GraphSlam::searchLoops(const PointCloud& cloud, std::size_t node_index) {
     c.kind = PoseGraph::Kind::kLoop;
     graph_.addConstraint(c);
     ++stats_.loop_closures;
+    if (tracking) ++stats_.loop_tracked;
+    slot.closure_node = node_index;
+    slot.closure_pose = p;
     dirty_ = true;
   }
   stats_.loop_s += secondsSince(t0);

@@ -10,9 +10,10 @@ using wheelchair_hw::Pose2D;
 
 LikelihoodFieldSlam::Options LikelihoodFieldSlam::readOptions(const SlamConfig& config) {
   const ConfigReader r = config.backendReader();
-  r.allowOnly({"hit", "miss", "min_log_odds", "max_log_odds", "occupied_threshold", "max_free_range", "max_distance",
+  r.allowOnly({"hit", "miss", "min_log_odds", "max_log_odds", "occupied_threshold", "free_threshold", "max_free_range", "max_distance",
                "loss", "loss_scale", "max_iterations", "translation_tolerance", "rotation_tolerance", "inlier_distance",
-               "rotation_search", "rotation_search_step", "search_skip_score", "constant_velocity", "constant_velocity_margin", "point_spacing", "max_points",
+               "rotation_search", "rotation_search_step", "search_skip_score", "constant_velocity", "velocity_fallback_drop", "constant_velocity_margin",
+               "refine_ratio", "point_spacing", "max_points",
                "track_scans", "min_inlier_fraction", "max_correction", "max_rotation_correction", "odometry_sigma_xy",
                "odometry_sigma_xy_per_m", "odometry_sigma_theta", "odometry_sigma_theta_per_rad", "map_export"});
   Options o;
@@ -21,6 +22,7 @@ LikelihoodFieldSlam::Options LikelihoodFieldSlam::readOptions(const SlamConfig& 
   o.min_log_odds = r.number("min_log_odds", o.min_log_odds);
   o.max_log_odds = r.number("max_log_odds", o.max_log_odds);
   o.occupied_threshold = r.number("occupied_threshold", o.occupied_threshold);
+  o.free_threshold = r.number("free_threshold", o.free_threshold);
   o.max_free_range = r.number("max_free_range", o.max_free_range);
   o.max_distance = r.number("max_distance", o.max_distance);
   o.loss = r.text("loss", o.loss);
@@ -32,8 +34,10 @@ LikelihoodFieldSlam::Options LikelihoodFieldSlam::readOptions(const SlamConfig& 
   o.rotation_search = r.number("rotation_search", o.rotation_search);
   o.rotation_search_step = r.number("rotation_search_step", o.rotation_search_step);
   o.search_skip_score = r.number("search_skip_score", o.search_skip_score);
-  o.constant_velocity = r.boolean("constant_velocity", o.constant_velocity);
+  o.constant_velocity = r.text("constant_velocity", o.constant_velocity);
+  o.velocity_fallback_drop = r.number("velocity_fallback_drop", o.velocity_fallback_drop);
   o.constant_velocity_margin = r.number("constant_velocity_margin", o.constant_velocity_margin);
+  o.refine_ratio = r.number("refine_ratio", o.refine_ratio);
   o.point_spacing = r.number("point_spacing", o.point_spacing);
   o.max_points = r.integer("max_points", o.max_points);
   o.track_scans = r.boolean("track_scans", o.track_scans);
@@ -53,6 +57,9 @@ LikelihoodFieldSlam::Options LikelihoodFieldSlam::readOptions(const SlamConfig& 
   if (!(o.occupied_threshold >= 0.0 && o.occupied_threshold < o.max_log_odds)) {
     r.fail("occupied_threshold", "must be in [0, max_log_odds)");
   }
+  if (!(o.free_threshold <= o.occupied_threshold && o.free_threshold > o.min_log_odds)) {
+    r.fail("free_threshold", "must be in (min_log_odds, occupied_threshold]");
+  }
   if (!(o.max_free_range >= 0.0)) r.fail("max_free_range", "must be >= 0");
   const double res = config.options.resolution;
   if (!(o.max_distance >= res && o.max_distance <= 126.0 * res)) {
@@ -68,6 +75,13 @@ LikelihoodFieldSlam::Options LikelihoodFieldSlam::readOptions(const SlamConfig& 
   if (!(o.rotation_search >= 0.0 && o.rotation_search <= M_PI)) r.fail("rotation_search", "must be in [0, pi]");
   if (!(o.rotation_search_step > 0.0)) r.fail("rotation_search_step", "must be > 0");
   if (!(o.search_skip_score >= 0.0 && o.search_skip_score <= 1.0)) r.fail("search_skip_score", "must be in [0, 1]");
+  if (!(o.refine_ratio >= 1.0)) r.fail("refine_ratio", "must be >= 1");
+  if (o.constant_velocity != "fallback" && o.constant_velocity != "always" && o.constant_velocity != "off") {
+    r.fail("constant_velocity", "must be fallback, always or off");
+  }
+  if (!(o.velocity_fallback_drop >= 0.0 && o.velocity_fallback_drop <= 1.0)) {
+    r.fail("velocity_fallback_drop", "must be in [0, 1]");
+  }
   if (!(o.constant_velocity_margin >= 0.0 && o.constant_velocity_margin < 1.0)) {
     r.fail("constant_velocity_margin", "must be in [0, 1)");
   }
@@ -94,6 +108,7 @@ void LikelihoodFieldSlam::configureBackend(const SlamConfig& config) {
   m.occupancy.min_log_odds = o.min_log_odds;
   m.occupancy.max_log_odds = o.max_log_odds;
   m.occupancy.occupied_threshold = o.occupied_threshold;
+  m.occupancy.free_threshold = o.free_threshold;
   m.occupancy.max_free_range = o.max_free_range;
   m.max_distance = o.max_distance;
   map_ = LikelihoodFieldMap(m);
@@ -107,10 +122,12 @@ void LikelihoodFieldSlam::configureBackend(const SlamConfig& config) {
   s.rotation_search = o.rotation_search;
   s.rotation_search_step = o.rotation_search_step;
   s.start_margin = o.constant_velocity_margin;
+  s.refine_ratio = o.refine_ratio;
   s.search_skip_score = o.search_skip_score;
   matcher_ = ScanMatcher(s);
   stats_ = Stats();
   recent_.clear();
+  inlier_average_ = -1.0;
 }
 
 namespace {
@@ -164,12 +181,31 @@ Pose2D LikelihoodFieldSlam::matchCloud(const PointCloud& cloud, const Pose2D& pr
       prior.information(2, 2) = k2 / (s * s);
     }
   }
+  const ScanMatcher::Prior* prior_ptr = use_prior ? &prior : nullptr;
   starts_.assign(1, predicted);
   Pose2D velocity;
-  if (o.constant_velocity && velocityPrediction(cloud.stamp, velocity)) starts_.push_back(velocity);
-  last_match_ = matcher_.match(map_.field(), points_, starts_, use_prior ? &prior : nullptr);
-  ++stats_.matches;
+  const bool have_velocity = o.constant_velocity != "off" && velocityPrediction(cloud.stamp, velocity);
+  if (have_velocity && !options().use_odometry) {
+    // Without odometry the constant-velocity motion is the prediction; standing still the alternative.
+    starts_.insert(starts_.begin(), velocity);
+  } else if (have_velocity && o.constant_velocity == "always") {
+    starts_.push_back(velocity);
+  }
+  last_match_ = matcher_.match(map_.field(), points_, starts_, prior_ptr);
   stats_.iterations += static_cast<uint64_t>(last_match_.iterations);
+  if (have_velocity && options().use_odometry && o.constant_velocity == "fallback" && inlier_average_ >= 0.0 &&
+      last_match_.inlier_fraction < inlier_average_ - o.velocity_fallback_drop) {
+    // The odometry start fits worse than usual: try the constant-velocity one too.
+    ScanMatcher::Result other = matcher_.match(map_.field(), points_, velocity, prior_ptr);
+    stats_.iterations += static_cast<uint64_t>(other.iterations);
+    ++stats_.velocity_fallbacks;
+    starts_.push_back(velocity);
+    if (other.cost < last_match_.cost) {
+      other.start = 1;
+      last_match_ = other;
+    }
+  }
+  ++stats_.matches;
   const Pose2D& p = last_match_.pose;
   const Pose2D& start = starts_[static_cast<std::size_t>(last_match_.start)];
   const bool ok = last_match_.points > 0 && std::isfinite(p.x) && std::isfinite(p.y) && std::isfinite(p.theta) &&
@@ -180,11 +216,14 @@ Pose2D LikelihoodFieldSlam::matchCloud(const PointCloud& cloud, const Pose2D& pr
     ++stats_.refused;
     return predicted;
   }
+  inlier_average_ = inlier_average_ < 0.0 ? last_match_.inlier_fraction
+                                          : 0.95 * inlier_average_ + 0.05 * last_match_.inlier_fraction;
   return p;
 }
 
 Pose2D LikelihoodFieldSlam::integrate(const PointCloud& cloud, const Pose2D& predicted, const Pose2D&) {
   const Pose2D pose = map_.empty() ? predicted : matchCloud(cloud, predicted);
+  last_conflict_ = map_.empty() ? 0.0 : map_.conflictFraction(points_, pose);
   stats_.cell_changes += map_.insert(cloud, pose);
   remember(cloud.stamp, pose);
   return pose;

@@ -19,6 +19,7 @@ OccupancyMap::OccupancyMap(const Options& options)
     : options_(options),
       inv_resolution_(1.0 / options.resolution),
       occupied_threshold_(static_cast<float>(options.occupied_threshold)),
+      free_threshold_(static_cast<float>(options.free_threshold)),
       grid_(0.0f) {
   if (!(options.resolution > 0.0)) throw std::invalid_argument("OccupancyMap: resolution must be > 0");
   if (!(options.hit > 0.0)) throw std::invalid_argument("OccupancyMap: hit must be > 0");
@@ -27,6 +28,8 @@ OccupancyMap::OccupancyMap(const Options& options)
     throw std::invalid_argument("OccupancyMap: need min_log_odds < 0 < max_log_odds");
   if (!(options.occupied_threshold >= 0.0 && options.occupied_threshold < options.max_log_odds))
     throw std::invalid_argument("OccupancyMap: occupied_threshold must be in [0, max_log_odds)");
+  if (!(options.free_threshold <= options.occupied_threshold && options.free_threshold > options.min_log_odds))
+    throw std::invalid_argument("OccupancyMap: free_threshold must be in (min_log_odds, occupied_threshold]");
   if (!(options.max_free_range >= 0.0)) throw std::invalid_argument("OccupancyMap: max_free_range must be >= 0");
 }
 
@@ -36,7 +39,9 @@ bool OccupancyMap::update(const CellIndex& c, double delta) {
       std::min(options_.max_log_odds, std::max(options_.min_log_odds, static_cast<double>(old) + delta)));
   if (now == old) return false;  // saturated: no write, so a shared tile stays shared
   grid_.at(c) = now;
-  return (old > occupied_threshold_) != (now > occupied_threshold_);
+  if ((old > occupied_threshold_) != (now > occupied_threshold_)) return true;
+  // With hysteresis, crossing the lower threshold counts too.
+  return free_threshold_ < occupied_threshold_ && (old < free_threshold_) != (now < free_threshold_);
 }
 
 void OccupancyMap::insert(const PointCloud& cloud, const Pose2D& pose, std::vector<CellChange>* changes) {
@@ -95,7 +100,10 @@ void OccupancyMap::insert(const PointCloud& cloud, const Pose2D& pose, std::vect
   const double hit = options_.hit, miss = options_.miss;
   auto apply = [&](int cx, int cy, double delta) {
     const CellIndex c{cx, cy};
-    if (update(c, delta) && changes) changes->push_back({c, grid_.get(c) > occupied_threshold_});
+    if (update(c, delta) && changes) {
+      const float l = grid_.get(c);
+      changes->push_back({c, l > occupied_threshold_, l});
+    }
   };
 
   // Hits first, so that the misses of other beams skip those cells.

@@ -1,5 +1,7 @@
 #include "slam_plugins/particle_filter_slam.h"
 
+#include <Eigen/Cholesky>
+#include <Eigen/LU>
 #include <algorithm>
 #include <cmath>
 #include <limits>
@@ -24,8 +26,9 @@ ParticleFilterSlam::Options ParticleFilterSlam::readOptions(const SlamConfig& co
   const ConfigReader r = config.backendReader();
   r.allowOnly({"hit", "miss", "min_log_odds", "max_log_odds", "occupied_threshold", "max_free_range", "max_distance",
                "loss", "loss_scale", "max_iterations", "inlier_distance", "point_spacing", "max_points",
-               "min_inlier_fraction", "max_correction", "max_rotation_correction", "sigma_xy_per_m",
-               "sigma_xy_per_rad", "sigma_theta_per_m", "sigma_theta_per_rad", "likelihood_beams",
+               "min_inlier_fraction", "max_correction", "max_rotation_correction", "prior_sigma_xy",
+               "prior_sigma_theta", "sigma_xy_per_m",
+               "sigma_xy_per_rad", "sigma_theta_per_m", "sigma_theta_per_rad", "proposal", "proposal_scale", "likelihood_beams",
                "resample_threshold", "track_scans", "map_export"});
   Options o;
   o.hit = r.number("hit", o.hit);
@@ -44,12 +47,16 @@ ParticleFilterSlam::Options ParticleFilterSlam::readOptions(const SlamConfig& co
   o.min_inlier_fraction = r.number("min_inlier_fraction", o.min_inlier_fraction);
   o.max_correction = r.number("max_correction", o.max_correction);
   o.max_rotation_correction = r.number("max_rotation_correction", o.max_rotation_correction);
+  o.prior_sigma_xy = r.number("prior_sigma_xy", o.prior_sigma_xy);
+  o.prior_sigma_theta = r.number("prior_sigma_theta", o.prior_sigma_theta);
   o.sigma_xy_per_m = r.number("sigma_xy_per_m", o.sigma_xy_per_m);
   o.sigma_xy_per_rad = r.number("sigma_xy_per_rad", o.sigma_xy_per_rad);
   o.sigma_theta_per_m = r.number("sigma_theta_per_m", o.sigma_theta_per_m);
   o.sigma_theta_per_rad = r.number("sigma_theta_per_rad", o.sigma_theta_per_rad);
   o.likelihood_beams = r.number("likelihood_beams", o.likelihood_beams);
   o.resample_threshold = r.number("resample_threshold", o.resample_threshold);
+  o.proposal = r.text("proposal", o.proposal);
+  o.proposal_scale = r.number("proposal_scale", o.proposal_scale);
   o.track_scans = r.boolean("track_scans", o.track_scans);
   o.map_export = r.text("map_export", o.map_export);
 
@@ -75,10 +82,16 @@ ParticleFilterSlam::Options ParticleFilterSlam::readOptions(const SlamConfig& co
   if (!(o.min_inlier_fraction >= 0.0 && o.min_inlier_fraction <= 1.0)) r.fail("min_inlier_fraction", "must be in [0, 1]");
   if (!(o.max_correction > 0.0)) r.fail("max_correction", "must be > 0");
   if (!(o.max_rotation_correction > 0.0)) r.fail("max_rotation_correction", "must be > 0");
+  if (!(o.prior_sigma_xy >= 0.0)) r.fail("prior_sigma_xy", "must be >= 0 (0: no prior)");
+  if (!(o.prior_sigma_theta >= 0.0)) r.fail("prior_sigma_theta", "must be >= 0 (0: no prior)");
   if (!(o.sigma_xy_per_m >= 0.0)) r.fail("sigma_xy_per_m", "must be >= 0");
   if (!(o.sigma_xy_per_rad >= 0.0)) r.fail("sigma_xy_per_rad", "must be >= 0");
   if (!(o.sigma_theta_per_m >= 0.0)) r.fail("sigma_theta_per_m", "must be >= 0");
   if (!(o.sigma_theta_per_rad >= 0.0)) r.fail("sigma_theta_per_rad", "must be >= 0");
+  if (o.proposal != "sample_then_match" && o.proposal != "match_then_sample") {
+    r.fail("proposal", "must be sample_then_match or match_then_sample");
+  }
+  if (!(o.proposal_scale > 0.0)) r.fail("proposal_scale", "must be > 0");
   if (!(o.likelihood_beams > 0.0)) r.fail("likelihood_beams", "must be > 0");
   if (!(o.resample_threshold >= 0.0 && o.resample_threshold <= 1.0)) r.fail("resample_threshold", "must be in [0, 1]");
   if (o.map_export != "trinary" && o.map_export != "probability") r.fail("map_export", "must be trinary or probability");
@@ -107,6 +120,7 @@ void ParticleFilterSlam::configureBackend(const SlamConfig& config) {
   seed_ = options().seed;
   particles_.clear();
   group_starts_.clear();
+  identical_starts_.clear();
   best_ = 0;
   last_update_ = UpdateInfo();
   stats_ = Stats();
@@ -120,6 +134,16 @@ bool ParticleFilterSlam::matchAcceptable(const ScanMatcher::Result& r, const Pos
          std::fabs(wheelchair_hw::normalizeAngle(p.theta - from.theta)) <= o.max_rotation_correction;
 }
 
+ScanMatcher::Prior ParticleFilterSlam::priorAt(const Pose2D& pose) const {
+  const Options& o = pf_options_;
+  ScanMatcher::Prior prior;
+  prior.pose = pose;
+  const double k2 = o.loss_scale * o.loss_scale;
+  if (o.prior_sigma_xy > 0.0) prior.information(0, 0) = prior.information(1, 1) = k2 / (o.prior_sigma_xy * o.prior_sigma_xy);
+  if (o.prior_sigma_theta > 0.0) prior.information(2, 2) = k2 / (o.prior_sigma_theta * o.prior_sigma_theta);
+  return prior;
+}
+
 void ParticleFilterSlam::start(const PointCloud& cloud, const Pose2D& pose) {
   Particle first;
   first.pose = pose;
@@ -129,31 +153,100 @@ void ParticleFilterSlam::start(const PointCloud& cloud, const Pose2D& pose) {
   // Every particle starts as the same hypothesis: one map, shared.
   particles_.assign(static_cast<std::size_t>(options().particles), first);
   group_starts_.clear();
+  identical_starts_.assign(1, 0);
   best_ = 0;
   ++stats_.inserts;
 }
 
-void ParticleFilterSlam::propose(std::size_t i, const Pose2D& delta, Proposal& out) {
+ParticleFilterSlam::MotionNoise ParticleFilterSlam::motionNoise(const Pose2D& delta) const {
   const Options& o = pf_options_;
+  const double trans = std::hypot(delta.x, delta.y), rot = std::fabs(delta.theta);
+  MotionNoise m;
+  m.sigma_xy = o.sigma_xy_per_m * trans + o.sigma_xy_per_rad * rot;
+  m.sigma_theta = o.sigma_theta_per_m * trans + o.sigma_theta_per_rad * rot;
+  return m;
+}
+
+double ParticleFilterSlam::logLikelihood(const ScanMatcher::Result& m) const {
+  const Options& o = pf_options_;
+  const double n = std::max<double>(1.0, static_cast<double>(m.points));
+  return -m.cost / (2.0 * o.loss_scale * o.loss_scale) * (o.likelihood_beams / n);
+}
+
+ScanMatcher::Result ParticleFilterSlam::matchFrom(const LikelihoodFieldMap& map, const Pose2D& start,
+                                                  bool& refused) const {
+  const Options& o = pf_options_;
+  const bool use_prior = o.prior_sigma_xy > 0.0 || o.prior_sigma_theta > 0.0;
+  const ScanMatcher::Prior prior = priorAt(start);
+  ScanMatcher::Result m = matcher_.match(map.field(), points_, start, use_prior ? &prior : nullptr);
+  refused = !matchAcceptable(m, start);
+  if (refused) {
+    const int iterations = m.iterations;
+    m = matcher_.evaluate(map.field(), points_, start);
+    m.iterations = iterations;
+  }
+  return m;
+}
+
+void ParticleFilterSlam::sampleThenMatch(std::size_t i, const Pose2D& delta, Proposal& out) {
   Particle& p = particles_[i];  // each call writes its own particle only
   RandomStream rng(seed_, stats_.updates, i);
   // Motion: the odometry increment with noise that grows with the motion.
-  const double trans = std::hypot(delta.x, delta.y), rot = std::fabs(delta.theta);
-  const double sigma_xy = o.sigma_xy_per_m * trans + o.sigma_xy_per_rad * rot;
-  const double sigma_theta = o.sigma_theta_per_m * trans + o.sigma_theta_per_rad * rot;
-  const Pose2D noisy(delta.x + rng.normal(sigma_xy), delta.y + rng.normal(sigma_xy),
-                     delta.theta + rng.normal(sigma_theta));
-  const Pose2D drawn = p.pose * noisy;
+  // A lone particle has nothing to be weighed against: it follows the odometry
+  // and the match (a plain scan-matching tracker) instead of a random draw.
+  const MotionNoise noise = particles_.size() > 1 ? motionNoise(delta) : MotionNoise();
+  const Pose2D noisy(delta.x + rng.normal(noise.sigma_xy), delta.y + rng.normal(noise.sigma_xy),
+                     delta.theta + rng.normal(noise.sigma_theta));
   // Proposal: the drawn pose refined by matching the scan to the particle's map.
-  ScanMatcher::Result m = matcher_.match(p.map.field(), points_, drawn);
+  const ScanMatcher::Result m = matchFrom(p.map, p.pose * noisy, out.refused);
   out.iterations = m.iterations;
-  out.refused = !matchAcceptable(m, drawn);
-  if (out.refused) m = matcher_.evaluate(p.map.field(), points_, drawn);
   p.pose = m.pose;
   // Weight: the likelihood of the scan at that pose.
-  const double n = std::max<double>(1.0, static_cast<double>(m.points));
-  const double k2 = o.loss_scale * o.loss_scale;
-  p.log_weight += -m.cost / (2.0 * k2) * (o.likelihood_beams / n);
+  p.log_weight += logLikelihood(m);
+}
+
+void ParticleFilterSlam::matchMode(std::size_t first, const Pose2D& delta, Proposal& out) const {
+  const Particle& p = particles_[first];
+  const Pose2D predicted = p.pose * delta;
+  const ScanMatcher::Result m = matchFrom(p.map, predicted, out.refused);
+  out.iterations = m.iterations;
+  out.mode = m.pose;
+  out.log_likelihood = logLikelihood(m);
+  // The proposal: the motion model's Gaussian around the prediction times
+  // the match's Gaussian around the mode (information form).
+  const MotionNoise noise = motionNoise(delta);
+  const double sxy = std::max(noise.sigma_xy, 1e-4), st = std::max(noise.sigma_theta, 1e-4);
+  Eigen::Matrix3d motion_information = Eigen::Matrix3d::Zero();
+  motion_information(0, 0) = motion_information(1, 1) = 1.0 / (sxy * sxy);
+  motion_information(2, 2) = 1.0 / (st * st);
+  Eigen::Matrix3d information = motion_information;
+  Eigen::Vector3d mean(predicted.x, predicted.y, predicted.theta);
+  const Eigen::Matrix3d scan_covariance = m.covariance * pf_options_.proposal_scale * pf_options_.proposal_scale;
+  if (!out.refused && scan_covariance.allFinite() && scan_covariance.determinant() > 1e-30) {
+    const Eigen::Matrix3d scan_information = scan_covariance.inverse();
+    information += scan_information;
+    // Mean = mode + Σ Ω_motion (prediction - mode), angles relative to the mode.
+    const Eigen::Vector3d to_prediction(predicted.x - m.pose.x, predicted.y - m.pose.y,
+                                        wheelchair_hw::normalizeAngle(predicted.theta - m.pose.theta));
+    const Eigen::Vector3d shift = information.ldlt().solve(motion_information * to_prediction);
+    mean = Eigen::Vector3d(m.pose.x, m.pose.y, m.pose.theta) + shift;
+  }
+  const Eigen::LLT<Eigen::Matrix3d> llt(information.inverse());
+  out.mean = Pose2D(mean(0), mean(1), wheelchair_hw::normalizeAngle(mean(2)));
+  out.sqrt_covariance = llt.info() == Eigen::Success ? Eigen::Matrix3d(llt.matrixL()) : Eigen::Matrix3d::Zero();
+}
+
+void ParticleFilterSlam::sampleFromMode(std::size_t i, const Proposal& mode) {
+  Particle& p = particles_[i];
+  p.log_weight += mode.log_likelihood;
+  if (particles_.size() == 1) {  // a lone particle takes the proposal's mean
+    p.pose = mode.mean;
+    return;
+  }
+  RandomStream rng(seed_, stats_.updates, i);
+  const Eigen::Vector3d e(rng.normal(), rng.normal(), rng.normal());
+  const Eigen::Vector3d d = mode.sqrt_covariance * e;
+  p.pose = Pose2D(mode.mean.x + d(0), mode.mean.y + d(1), wheelchair_hw::normalizeAngle(mode.mean.theta + d(2)));
 }
 
 double ParticleFilterSlam::normalizeWeights() {
@@ -239,6 +332,7 @@ void ParticleFilterSlam::insertScan(const PointCloud& cloud) {
   }
   stats_.inserts += groups;
   last_update_.inserted = groups;
+  identical_starts_ = group_starts_;  // until they move at the next update
 }
 
 Pose2D ParticleFilterSlam::integrate(const PointCloud& cloud, const Pose2D& predicted, const Pose2D& odometry) {
@@ -253,19 +347,41 @@ Pose2D ParticleFilterSlam::integrate(const PointCloud& cloud, const Pose2D& pred
     last_estimate_ = predicted;
     return predicted;
   }
-  const Pose2D delta = options().use_odometry ? last_odometry_.between(odometry) : last_estimate_.between(predicted);
+  // The motion since the last integration: odometry's, which the motion model
+  // describes; a lone particle (a plain tracker) and the mode without odometry
+  // take the tracked motion instead (corrected by matching the scans between).
+  const bool tracked = (pf_options_.track_scans && particles_.size() == 1) || !options().use_odometry;
+  const Pose2D delta = tracked ? last_estimate_.between(predicted) : last_odometry_.between(odometry);
   ScanMatcher::collectPoints(cloud, pf_options_.point_spacing, static_cast<std::size_t>(pf_options_.max_points),
                              points_);
 
-  // Every particle samples and matches (in parallel: each writes its own particle).
   const std::size_t n = particles_.size();
-  proposals_.assign(n, Proposal());
-  pool_->run(n, [&](std::size_t i) { propose(i, delta, proposals_[i]); });
+  if (pf_options_.proposal == "sample_then_match") {
+    // Every particle draws its motion and matches from there (in parallel:
+    // each writes its own particle).
+    proposals_.assign(n, Proposal());
+    pool_->run(n, [&](std::size_t i) { sampleThenMatch(i, delta, proposals_[i]); });
+  } else {
+    // One match per set of identical particles (copies of one parent not
+    // moved since), then every particle draws from the Gaussian proposal.
+    std::vector<std::size_t> starts = identical_starts_;
+    if (starts.empty()) {
+      starts.resize(n);
+      for (std::size_t i = 0; i < n; ++i) starts[i] = i;
+    }
+    starts.push_back(n);
+    const std::size_t sets = starts.size() - 1;
+    proposals_.assign(sets, Proposal());
+    pool_->run(sets, [&](std::size_t g) { matchMode(starts[g], delta, proposals_[g]); });
+    for (std::size_t g = 0; g < sets; ++g) {
+      for (std::size_t i = starts[g]; i < starts[g + 1]; ++i) sampleFromMode(i, proposals_[g]);
+    }
+  }
   for (const Proposal& p : proposals_) {
     last_update_.refused += p.refused ? 1 : 0;
     stats_.match_iterations += static_cast<uint64_t>(p.iterations);
   }
-  stats_.matches += n;
+  stats_.matches += proposals_.size();
   stats_.refused += static_cast<uint64_t>(last_update_.refused);
 
   const double neff = normalizeWeights();
@@ -294,7 +410,10 @@ Pose2D ParticleFilterSlam::track(const PointCloud& cloud, const Pose2D& predicte
   if (!match || particles_.empty()) return predicted;
   ScanMatcher::collectPoints(cloud, pf_options_.point_spacing, static_cast<std::size_t>(pf_options_.max_points),
                              points_);
-  const ScanMatcher::Result m = matcher_.match(particles_[best_].map.field(), points_, predicted);
+  const bool use_prior = pf_options_.prior_sigma_xy > 0.0 || pf_options_.prior_sigma_theta > 0.0;
+  const ScanMatcher::Prior prior = priorAt(predicted);
+  const ScanMatcher::Result m =
+      matcher_.match(particles_[best_].map.field(), points_, predicted, use_prior ? &prior : nullptr);
   return matchAcceptable(m, predicted) ? m.pose : predicted;
 }
 

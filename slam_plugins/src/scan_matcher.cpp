@@ -147,56 +147,76 @@ ScanMatcher::Result ScanMatcher::match(const DistanceField& field, const std::ve
                                        const std::vector<Pose2D>& starts, const Prior* prior) const {
   Result r;
   if (starts.empty()) return r;
-  Pose2D pose = starts.front();
-  r.pose = pose;
+  r.pose = starts.front();
+  if (points.empty()) {
+    Normal n;
+    accumulate(field, points, r.pose, prior, n);
+    finish(n, 0, r);
+    return r;
+  }
   const bool search = options_.rotation_search > 0.0 && options_.rotation_search_step > 0.0;
   const int stride = std::max(1, options_.search_stride);
-  bool skip = false;
-  if ((search || starts.size() > 1) && !points.empty() && options_.search_skip_score > 0.0) {
+  if (!search && starts.size() == 1) return refine(field, points, starts.front(), prior);
+  if (options_.search_skip_score > 0.0) {
     // The first start already fits as well as a converged match usually does: no search.
     const double n = std::ceil(static_cast<double>(points.size()) / stride);
     const double k2 = options_.loss.scale * options_.loss.scale;
-    skip = searchScore(field, points, starts.front(), stride, nullptr) <= options_.search_skip_score * k2 * n;
-  }
-  if ((search || starts.size() > 1) && !points.empty() && !skip) {
-    const double fine = options_.rotation_search_step, coarse = 2.0 * fine;
-    const int steps = search ? static_cast<int>(std::floor(options_.rotation_search / coarse + 1e-9)) : 0;
-    double best = std::numeric_limits<double>::infinity();
-    for (std::size_t i = 0; i < starts.size(); ++i) {
-      // A later start must beat the best so far by start_margin.
-      const double keep = i == 0 ? 1.0 : 1.0 - options_.start_margin;
-      double best_here = std::numeric_limits<double>::infinity();
-      double best_offset = 0.0;
-      auto consider = [&](double offset) {
-        const Pose2D candidate(starts[i].x, starts[i].y, wheelchair_hw::normalizeAngle(starts[i].theta + offset));
-        const double c = searchScore(field, points, candidate, stride, prior);
-        if (c < best_here) {
-          best_here = c;
-          best_offset = offset;
-        }
-      };
-      // Coarse headings in the order 0, -1, +1, -2, ... (ties keep the
-      // smaller turn), then the fine neighbours of the best.
-      for (int j = 0; j <= 2 * steps; ++j) consider(((j % 2 == 1) ? -(j + 1) / 2 : j / 2) * coarse);
-      if (steps > 0) {
-        const double centre = best_offset;
-        consider(centre - fine);
-        consider(centre + fine);
-      }
-      if (best_here < best * keep) {
-        best = best_here;
-        pose = Pose2D(starts[i].x, starts[i].y, wheelchair_hw::normalizeAngle(starts[i].theta + best_offset));
-        r.start = static_cast<int>(i);
-      }
+    if (searchScore(field, points, starts.front(), stride, nullptr) <= options_.search_skip_score * k2 * n) {
+      return refine(field, points, starts.front(), prior);
     }
   }
+  // The best heading around each start.
+  const double fine = options_.rotation_search_step, coarse = 2.0 * fine;
+  const int steps = search ? static_cast<int>(std::floor(options_.rotation_search / coarse + 1e-9)) : 0;
+  struct Candidate {
+    Pose2D pose;
+    double score;
+  };
+  std::vector<Candidate> best(starts.size());
+  for (std::size_t i = 0; i < starts.size(); ++i) {
+    double best_score = std::numeric_limits<double>::infinity(), best_offset = 0.0;
+    auto consider = [&](double offset) {
+      const Pose2D candidate(starts[i].x, starts[i].y, wheelchair_hw::normalizeAngle(starts[i].theta + offset));
+      const double c = searchScore(field, points, candidate, stride, prior);
+      if (c < best_score) {
+        best_score = c;
+        best_offset = offset;
+      }
+    };
+    // Coarse headings in the order 0, -1, +1, -2, ... (ties keep the
+    // smaller turn), then the fine neighbours of the best.
+    for (int j = 0; j <= 2 * steps; ++j) consider(((j % 2 == 1) ? -(j + 1) / 2 : j / 2) * coarse);
+    if (steps > 0) {
+      const double centre = best_offset;
+      consider(centre - fine);
+      consider(centre + fine);
+    }
+    best[i] = {Pose2D(starts[i].x, starts[i].y, wheelchair_hw::normalizeAngle(starts[i].theta + best_offset)),
+               best_score};
+  }
+  double lowest = std::numeric_limits<double>::infinity();
+  for (const Candidate& c : best) lowest = std::min(lowest, c.score);
+  // Refine every start whose best heading scores near the lowest; keep the
+  // lowest final cost, a later start having to beat earlier ones by start_margin.
+  bool have = false;
+  for (std::size_t i = 0; i < best.size(); ++i) {
+    if (best[i].score > lowest * options_.refine_ratio && best[i].score != lowest) continue;
+    Result m = refine(field, points, best[i].pose, prior);
+    m.start = static_cast<int>(i);
+    if (!have || m.cost < r.cost * (1.0 - options_.start_margin)) {
+      r = m;
+      have = true;
+    }
+  }
+  return r;
+}
+
+ScanMatcher::Result ScanMatcher::refine(const DistanceField& field, const std::vector<Point2D>& points,
+                                        const Pose2D& initial, const Prior* prior) const {
+  Result r;
+  Pose2D pose = initial;
   Normal now;
   accumulate(field, points, pose, prior, now);
-  if (points.empty()) {
-    finish(now, 0, r);
-    return r;
-  }
-  const int start = r.start;
   double lambda = options_.initial_damping;
   Normal next;
   for (int it = 0; it < options_.max_iterations; ++it) {
@@ -231,9 +251,8 @@ ScanMatcher::Result ScanMatcher::match(const DistanceField& field, const std::ve
     }
   }
   r.pose = pose;
-  r.start = start;
-  finish(now, points.size(), r);
   // The prior is not part of the reported information (it describes the scan).
+  finish(now, points.size(), r);
   return r;
 }
 

@@ -148,20 +148,20 @@ TEST(GraphSlam, IsRegisteredAndRejectsUnknownKeysAndBadValues) {
 
   SlamConfig good = graphConfig();
   good.params["submap_scans"] = 20;
-  good.params["loop_loss"] = "cauchy";
+  good.params["loop_loss"] = "huber";
   good.params["local_search"] = "always";
   good.params["loop_closure"] = false;
   GraphSlam s;
   s.configure(good);
   EXPECT_EQ(s.backendOptions().submap_scans, 20);
-  EXPECT_EQ(s.backendOptions().loop_loss, "cauchy");
+  EXPECT_EQ(s.backendOptions().loop_loss, "huber");
   EXPECT_EQ(s.backendOptions().local_search, "always");
   EXPECT_FALSE(s.backendOptions().loop_closure);
   // Defaults are as documented.
   GraphSlam d;
   d.configure(graphConfig());
   EXPECT_EQ(d.backendOptions().submap_scans, GraphSlam::Options().submap_scans);
-  EXPECT_EQ(d.backendOptions().loop_loss, "huber");
+  EXPECT_EQ(d.backendOptions().loop_loss, "cauchy");
 }
 
 // Round the Intel ring with the dissertation's odometry noise: loop closure
@@ -184,6 +184,20 @@ TEST(GraphSlam, LoopClosureRevisesTheTrajectoryBelowTheOnlineError) {
   EXPECT_LT(r.revised_max, 0.5);
   EXPECT_GT(r.map.width(), 0);
   EXPECT_GT(r.cost.memory_bytes, 0u);
+}
+
+// Scan matching alone (Hector-like): the constant-velocity guess carries local
+// SLAM, and loop closure still revises the trajectory.
+TEST(GraphSlam, MapsTheRingWithoutOdometry) {
+  SlamConfig c = graphConfig();
+  c.options.use_odometry = false;
+  const RunResult r = run("intel", writeCircuit(kIntelRing), c);
+  std::cout << "intel ring without odometry: ATE revised " << r.revised_ate << " m (max " << r.revised_max
+            << "), online " << r.online_ate << " m; nodes " << r.cost.integrations << ", loop closures "
+            << r.stats.loop_closures << "\n";
+  EXPECT_GT(r.stats.loop_closures, 3u);
+  EXPECT_LT(r.revised_ate, r.online_ate);
+  EXPECT_LT(r.revised_ate, 0.3);
 }
 
 TEST(GraphSlam, IsDeterministic) {

@@ -2,6 +2,7 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <fstream>
 #include <map>
 #include <memory>
 #include <string>
@@ -10,6 +11,7 @@
 #include "slam_plugins/backend_registry.h"
 #include "slam_plugins/likelihood_field_slam.h"
 #include "wheelchair_hw/config_error.h"
+#include "wheelchair_hw/test_scratch_dir.h"
 #include "wheelchair_sim/circuit_runner.h"
 #include "wheelchair_sim/simulation_setup.h"
 
@@ -168,7 +170,8 @@ TEST(LikelihoodFieldSlam, TracksTheSmallRoomCircuitWhereOdometryDrifts) {
   EXPECT_GT(wallRecall(r.map, r.world->referenceMap(), r.start, 0.1), 0.9);
   std::cout << "small_room: ATE mean " << r.ate_mean << " m, max " << r.ate_max << " m, heading max "
             << r.heading_max << " rad; odometry end error " << r.odometry_error << " m; "
-            << r.cost.scans << " scans in " << r.cost.total_s << " s\n";
+            << r.cost.scans << " scans in " << r.cost.total_s << " s, "
+            << double(r.stats.iterations) / std::max<uint64_t>(1, r.stats.matches) << " iterations per match\n";
 }
 
 TEST(LikelihoodFieldSlam, TracksWithoutOdometry) {
@@ -191,4 +194,18 @@ TEST(LikelihoodFieldSlam, IsDeterministic) {
     ASSERT_EQ(a.trajectory[i].pose.theta, b.trajectory[i].pose.theta);
   }
   EXPECT_EQ(a.map.cells(), b.map.cells());
+}
+
+TEST(LikelihoodFieldSlam, TracksTheFreiburg079CorridorBuiltFromItsRadishLog) {
+  // 20 m down the long corridor of the Freiburg 079 world (built from the
+  // real log) and back, with the thesis odometry.
+  const std::string circuit = wheelchair_hw::testing::scratchDir() + "/fr079_corridor.yaml";
+  std::ofstream(circuit) << "type: back_and_forth\nfrom: [-12.0, 0.15]\nto: [7.0, 0.15]\nlaps: 1\n";
+  const RunResult r = run("freiburg079", circuit, lfConfig());
+  EXPECT_GT(r.odometry_error, 1.0);
+  EXPECT_LT(r.ate_mean, 0.15) << "max " << r.ate_max;
+  EXPECT_LT(r.ate_max, 0.4);
+  EXPECT_LT(r.heading_max, 0.1);
+  std::cout << "freiburg079 corridor: ATE mean " << r.ate_mean << " m, max " << r.ate_max << " m; odometry end error "
+            << r.odometry_error << " m; " << r.cost.scans << " scans in " << r.cost.total_s << " s\n";
 }

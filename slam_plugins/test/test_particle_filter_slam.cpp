@@ -291,6 +291,8 @@ TEST(ParticleFilterSlam, DistinctParticlesShareTheTilesNoScanChanged) {
 
 TEST(ParticleFilterSlam, OneParticleWorks) {
   const RunResult r = run(pfConfig(1));
+  std::cout << "one particle: ATE mean " << r.ate_mean << " m, max " << r.ate_max << " m, " << r.stats.refused
+            << " of " << r.stats.matches << " matches refused\n";
   EXPECT_LT(r.ate_mean, 0.1);
   EXPECT_EQ(r.stats.resamplings, 0u);  // Neff is always 1 = N
 }

@@ -49,7 +49,7 @@ class CmaEs : public Optimiser {
     int population = 0;            // 0: 4 + floor(3 ln N)
     double initial_std = 0.3;      // initial std of each coordinate, as a fraction of its extent
     double margin = 0.0;           // 0: 1 / (N * population)
-    int stall_generations = 10;    // generations without a new best of the run: restart
+    int stall_generations = 15;    // generations without a new best of the run: restart
     int idle_generations = 3;      // generations in a row with no new state: restart
     bool bipop = true;             // false: IPOP (every restart doubles the population)
     int max_population_doublings = 5;

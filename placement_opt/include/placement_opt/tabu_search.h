@@ -22,7 +22,7 @@ class TabuSearch : public Optimiser {
     int tenure = 3;
     int tenure_spread = 2;
     int stall_steps = 12;
-    int sample = 0;  // 0: every neighbour each step
+    int sample = 6;  // neighbours evaluated per step (a random candidate list); 0: all of them
   };
   TabuSearch() = default;
   explicit TabuSearch(const Options& options) : options_(options) {}

@@ -60,9 +60,11 @@ class DistanceField {
   // gradient (dimensionless) when gx, gy are given.
   double interpolate(double x, double y, double* gx = nullptr, double* gy = nullptr) const {
     const double u = x * inv_resolution_ - 0.5, v = y * inv_resolution_ - 0.5;
-    const double fu = std::floor(u), fv = std::floor(v);
-    const int i = static_cast<int>(fu), j = static_cast<int>(fv);
-    const double ax = u - fu, ay = v - fv;
+    // floor() without the library call (maps are far smaller than 2^31 cells).
+    int i = static_cast<int>(u), j = static_cast<int>(v);
+    i -= u < i ? 1 : 0;
+    j -= v < j ? 1 : 0;
+    const double ax = u - i, ay = v - j;
     float d00, d10, d01, d11;
     constexpr int kMask = TileGrid<float>::kTileMask;
     if ((i & kMask) != kMask && (j & kMask) != kMask) {

@@ -93,7 +93,14 @@ class GraphSlam : public SlamBackendBase {
     int loop_max_points = 150;
     double loop_min_inlier_fraction = 0.6;  // after refinement
     double loop_max_refinement = 0.15;  // m the refinement may move the search result
-    int loop_grid_cache = 64;           // finished submaps whose search grids are kept
+    int loop_grid_cache = 32;           // finished submaps whose search grids are kept (LRU)
+    // Loop-closure tracking: after a scan closed against a submap, the next
+    // loop_track_nodes scans are searched against it in a small window round
+    // the pose that closure and local SLAM's motion since predict (cheap, so
+    // every one of them; 0: off).
+    int loop_track_nodes = 10;
+    double loop_track_linear_window = 0.3;   // m, half-width
+    double loop_track_angular_window = 0.1;  // rad, half-width
 
     // Pose graph: standard deviations of the constraints.
     double sequential_sigma_xy = 0.005;   // m, consecutive scans
@@ -102,7 +109,7 @@ class GraphSlam : public SlamBackendBase {
     double submap_sigma_theta = 0.025;    // rad
     double loop_sigma_xy = 0.01;          // m, loop closures
     double loop_sigma_theta = 0.003;      // rad
-    std::string loop_loss = "huber";      // squared | huber | cauchy
+    std::string loop_loss = "cauchy";     // squared | huber | cauchy
     double loop_loss_scale = 10.0;        // in standard deviations
     int optimize_every = 50;              // integrated scans between optimisations; 0: only at the end
     int optimizer_iterations = 15;
@@ -120,6 +127,7 @@ class GraphSlam : public SlamBackendBase {
     uint64_t loop_searches = 0;    // (scan, submap) branch-and-bound searches
     uint64_t loop_candidates = 0;  // searches that reached loop_min_score
     uint64_t loop_closures = 0;    // constraints added after refinement
+    uint64_t loop_tracked = 0;     // ... of them found by loop-closure tracking
     uint64_t loop_evaluated = 0;   // branch-and-bound candidates scored
     uint64_t optimizations = 0;
     uint64_t grids_built = 0;
@@ -160,6 +168,8 @@ class GraphSlam : public SlamBackendBase {
     std::unique_ptr<Submap> submap;
     std::size_t vertex = 0;       // in graph_
     double sampler = 0.0;         // accumulates loop_sampling per scan considered
+    std::size_t closure_node = static_cast<std::size_t>(-1);  // the latest scan closed against it
+    wheelchair_hw::Pose2D closure_pose;  // that scan's pose in the grid frame
     std::shared_ptr<const BranchAndBoundMatcher::Grid> grid;  // built on demand, cached
     uint64_t grid_used = 0;
   };
@@ -183,6 +193,7 @@ class GraphSlam : public SlamBackendBase {
   ScanMatcher matcher_;
   CorrelativeScanMatcher local_search_;
   BranchAndBoundMatcher loop_matcher_;
+  BranchAndBoundMatcher track_matcher_;
   PoseGraphOptimizer optimizer_;
 
   std::vector<SubmapSlot> submaps_;

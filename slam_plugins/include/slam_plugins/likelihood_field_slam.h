@@ -16,7 +16,8 @@ namespace slam_plugins {
 // matched pose; between integrations each scan is matched without changing
 // the map (track_scans), so that every scan stamp gets a matched pose.
 // Without odometry (SlamOptions::use_odometry = false) each scan is matched
-// from the previous estimate, Hector-like.
+// from a constant-velocity prediction and from the previous estimate,
+// Hector-like.
 //
 // A match is refused (the prediction is kept) when too few points land on
 // the map or the correction is implausibly large; refusals are counted.
@@ -30,6 +31,9 @@ class LikelihoodFieldSlam : public SlamBackendBase {
     double min_log_odds = -2.0;
     double max_log_odds = 3.5;
     double occupied_threshold = 0.0;
+    // An obstacle of the distance field goes only when its log-odds fall
+    // below this (hysteresis; equal to occupied_threshold: none).
+    double free_threshold = 0.0;
     double max_free_range = 0.0;  // m; 0: beams without return clear their full length
     // Distance field bound (m).
     double max_distance = 1.0;
@@ -38,21 +42,31 @@ class LikelihoodFieldSlam : public SlamBackendBase {
     double loss_scale = 0.05;     // m
     int max_iterations = 20;
     // A match has converged when a step moves less than these (m, rad).
-    double translation_tolerance = 1e-4;
-    double rotation_tolerance = 1e-4;
+    double translation_tolerance = 1e-3;
+    double rotation_tolerance = 1e-3;
     double inlier_distance = 0.1;  // m
     // Headings tried around the prediction before refining (rad; 0: none),
     // and their spacing (ScanMatcher::Options::rotation_search).
-    double rotation_search = 0.0;
-    double rotation_search_step = 0.05;
+    double rotation_search = 0.4;
+    double rotation_search_step = 0.025;
     // Skip the search when the prediction already fits (ScanMatcher::Options::search_skip_score).
     double search_skip_score = 0.3;
-    // Also start from a constant-velocity prediction (the matched motion of
-    // the last ~0.1-1 s extrapolated): catches odometry that stalls and then
-    // jumps, and is the motion model of the mode without odometry.
-    bool constant_velocity = true;
-    // ... and prefer it only when it scores this share better (ScanMatcher::Options::start_margin).
+    // A second start from a constant-velocity prediction (the matched
+    // motion of the last 0.1-1 s extrapolated) catches odometry that stalls
+    // and then jumps, or jitters:
+    //   "fallback": only when the odometry match's inlier share drops more
+    //               than velocity_fallback_drop below its running average,
+    //               keeping whichever of the two ends with the lower cost;
+    //   "always":   both starts every time, the velocity one preferred only
+    //               when it ends constant_velocity_margin better (both are
+    //               refined when they score within refine_ratio);
+    //   "off".
+    // Without odometry (fallback or always) the constant-velocity prediction
+    // is the first start and standing still the second.
+    std::string constant_velocity = "fallback";
+    double velocity_fallback_drop = 0.1;
     double constant_velocity_margin = 0.05;
+    double refine_ratio = 1.3;
     // Returns thinned to this spacing (m) and count before matching; 0: all.
     double point_spacing = 0.0;
     int max_points = 0;
@@ -83,6 +97,7 @@ class LikelihoodFieldSlam : public SlamBackendBase {
     uint64_t matches = 0;
     uint64_t refused = 0;
     uint64_t iterations = 0;
+    uint64_t velocity_fallbacks = 0;  // matches that also tried the constant-velocity start
     uint64_t cell_changes = 0;  // cells whose occupied state flipped (distance field updates)
   };
 
@@ -93,6 +108,8 @@ class LikelihoodFieldSlam : public SlamBackendBase {
   const LikelihoodFieldMap& likelihoodMap() const { return map_; }
   const Stats& stats() const { return stats_; }
   const ScanMatcher::Result& lastMatch() const { return last_match_; }
+  // LikelihoodFieldMap::conflictFraction of the last integrated cloud at its pose.
+  double lastConflict() const { return last_conflict_; }
 
   // Reads the "likelihood_field" keys; throws wheelchair_hw::ConfigError naming the key.
   static Options readOptions(const SlamConfig& config);
@@ -116,6 +133,7 @@ class LikelihoodFieldSlam : public SlamBackendBase {
   ScanMatcher matcher_;
   std::vector<wheelchair_hw::Point2D> points_;  // scratch
   ScanMatcher::Result last_match_;
+  double last_conflict_ = 0.0;
   Stats stats_;
   struct Recent {
     double stamp;
@@ -123,6 +141,7 @@ class LikelihoodFieldSlam : public SlamBackendBase {
   };
   std::vector<Recent> recent_;  // the last few estimates, oldest first
   std::vector<wheelchair_hw::Pose2D> starts_;  // scratch
+  double inlier_average_ = -1.0;  // running average of accepted matches' inlier share
 };
 
 }  // namespace slam_plugins

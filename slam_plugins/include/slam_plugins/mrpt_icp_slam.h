@@ -27,8 +27,14 @@ class MrptIcpSlam : public SlamBackendBase {
  public:
   // Keys of the "mrpt_icp" section of a SLAM config, with defaults.
   struct Options {
-    MrptIcpOptions icp;             // icp_* keys
-    double min_goodness = 0.4;      // ICP goodness (share of paired points) to accept a match, [0, 1)
+    // icp_* keys; Levenberg-Marquardt here (MRPT's classic ICP diverged on
+    // intel and mit-csail with the points map, see the README).
+    MrptIcpOptions icp = [] {
+      MrptIcpOptions o;
+      o.algorithm = "levenberg_marquardt";
+      return o;
+    }();
+    double min_goodness = 0.6;      // ICP goodness (share of paired points) to accept a match, [0, 1)
     bool match_against_grid = false;  // align to the occupancy grid instead of the points map
     double point_spacing = 0.02;    // m between points kept in the points map (and in scans for ICP)
     double occupancy_certainty = 0.65;  // per-scan occupancy update, in (0.5, 1)

@@ -46,7 +46,16 @@ class MrptRbpfSlam : public SlamBackendBase {
     double pow_factor = 1.0;              // exponent on the observation likelihood, (0, 1]
     double max_loglikelihood_range = 15.0;  // log-weights are clipped to this range below the best
     double icp_min_quality = 0.7;         // icp: ICP goodness MRPT treats as a good match (ICPGlobalAlign_MinQuality)
-    MrptIcpOptions icp;                   // icp_* keys, for the icp proposal
+    std::string icp_map = "grid";         // icp: align to each particle's grid, or to a points map it also keeps (points)
+    // icp_* keys, for the icp proposal: matching against a grid searches every
+    // cell within the thresholds, so they are tighter than MRPT's defaults
+    // (0.3 m, no growth with range: faster and more accurate on small_room).
+    MrptIcpOptions icp = [] {
+      MrptIcpOptions o;
+      o.threshold_dist = 0.3;
+      o.threshold_ang = 0.0;
+      return o;
+    }();
     // MRPT's Gaussian odometry model (CActionRobotMovement2D, mmGaussian) for
     // a step of |d| m and |a| rad: std of x and y = min_std_xy + a1 |d| + a2 |a|,
     // std of heading = min_std_phi + a3 |d| + a4 |a| (m, rad).
@@ -62,6 +71,7 @@ class MrptRbpfSlam : public SlamBackendBase {
     double lf_max_distance = 0.3;         // m, search radius for the nearest wall
     double lf_z_hit = 0.95;
     double lf_z_random = 0.05;
+    bool lf_cache = false;                // cache the field per cell (MRPT's enableLikelihoodCache): a double per cell per particle
     double occupancy_certainty = 0.65;    // per-scan occupancy update, in (0.5, 1)
     double range_std = 0.01;              // m, range noise MRPT assumes
     std::string map_export = "probability";  // probability (0..100 / -1) | trinary (0 / 100 / -1)

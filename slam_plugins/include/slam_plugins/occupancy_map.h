@@ -16,6 +16,7 @@ namespace slam_plugins {
 struct CellChange {
   CellIndex cell;
   bool occupied = false;  // its new state
+  float log_odds = 0.0f;  // its new log-odds
 };
 
 // A log-odds occupancy grid on a copy-on-write TileGrid: cheap to copy, grows
@@ -38,6 +39,10 @@ class OccupancyMap {
     double max_log_odds = 3.5;   // clamp (p = 0.97): a wall that goes takes 10 misses to clear
     // A cell is occupied when its log-odds exceed this (0: p > 0.5, i.e. one hit suffices).
     double occupied_threshold = 0.0;
+    // When below occupied_threshold, insert() also reports cells whose
+    // log-odds crossed this one, so that a user can keep a cell an obstacle
+    // until it falls below it (hysteresis, see LikelihoodFieldMap).
+    double free_threshold = 0.0;
     // Beams without a return clear free space up to this range (m); 0: their full length.
     double max_free_range = 0.0;
   };
@@ -63,11 +68,12 @@ class OccupancyMap {
   double probability(const CellIndex& c) const { return 1.0 / (1.0 + std::exp(-static_cast<double>(grid_.get(c)))); }
 
   // Adds a cloud whose base_link was at `pose` in the map. When `changes` is
-  // given, every cell whose occupied state flipped is appended to it (once).
+  // given, every cell whose occupied state flipped, or whose log-odds
+  // crossed a free_threshold below occupied_threshold, is appended to it (once).
   void insert(const PointCloud& cloud, const wheelchair_hw::Pose2D& pose, std::vector<CellChange>* changes = nullptr);
 
   // Adds one log-odds update to a cell (clamped); returns true when its
-  // occupied state flipped.
+  // occupied state flipped or it crossed free_threshold.
   bool update(const CellIndex& c, double delta);
 
   // The observed part of the map as a nav_msgs-style grid (row 0 at the
@@ -97,6 +103,7 @@ class OccupancyMap {
   Options options_;
   double inv_resolution_;
   float occupied_threshold_;
+  float free_threshold_;
   TileGrid<float> grid_;
   Scratch scratch_;
 };

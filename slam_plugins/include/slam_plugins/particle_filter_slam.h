@@ -1,5 +1,6 @@
 #pragma once
 
+#include <Eigen/Core>
 #include <cstdint>
 #include <memory>
 #include <string>
@@ -64,12 +65,29 @@ class ParticleFilterSlam : public SlamBackendBase {
     double min_inlier_fraction = 0.3;
     double max_correction = 0.5;
     double max_rotation_correction = 0.5;
+    // A Gaussian prior of the matches towards their start (the drawn pose;
+    // the odometry prediction when tracking), m and rad; 0: none. It only
+    // matters where the scan leaves a direction free (a corridor), since it
+    // is weighed as one point of noise loss_scale against every matched point:
+    // information loss_scale² / sigma².
+    double prior_sigma_xy = 0.0;
+    double prior_sigma_theta = 0.0;
     // Motion model: the standard deviation of the noise added to the
     // odometry increment, per m travelled and per rad turned.
     double sigma_xy_per_m = 0.1;       // m / m
     double sigma_xy_per_rad = 0.05;    // m / rad
     double sigma_theta_per_m = 0.05;   // rad / m
     double sigma_theta_per_rad = 0.1;  // rad / rad
+    // How a particle's new pose is drawn:
+    //  "sample_then_match": draw the motion from the noisy odometry, then
+    //    match from the drawn pose (LaMa PF): noise that the scan pins down
+    //    is matched away, and different draws can fall into different basins;
+    //  "match_then_sample": match from the odometry prediction, then draw from
+    //    the product of the motion Gaussian and the match's Gaussian (its
+    //    covariance times proposal_scale²), the Gaussian approximation of the
+    //    optimal proposal (GMapping): copies of one parent match once.
+    std::string proposal = "sample_then_match";
+    double proposal_scale = 1.0;
     // Observation likelihood: log w += -Σ ρ(d_i) / (2 loss_scale²) × likelihood_beams / n,
     // ρ the robust loss of each of the n matched points' distance to the map:
     // the scan counts as likelihood_beams independent beams (beams of one
@@ -132,14 +150,35 @@ class ParticleFilterSlam : public SlamBackendBase {
   struct Proposal {
     bool refused = false;
     int iterations = 0;
+    // match_then_sample: the match, and the Gaussian to draw from.
+    wheelchair_hw::Pose2D mode;
+    double log_likelihood = 0.0;
+    wheelchair_hw::Pose2D mean;
+    Eigen::Matrix3d sqrt_covariance = Eigen::Matrix3d::Zero();  // lower Cholesky factor
+  };
+  struct MotionNoise {
+    double sigma_xy = 0.0;     // m, on x and y of the increment
+    double sigma_theta = 0.0;  // rad
   };
 
   void start(const PointCloud& cloud, const wheelchair_hw::Pose2D& pose);
-  // Samples, matches and weighs particle i (safe to run for distinct i in parallel).
-  void propose(std::size_t i, const wheelchair_hw::Pose2D& delta, Proposal& out);
+  MotionNoise motionNoise(const wheelchair_hw::Pose2D& delta) const;
+  double logLikelihood(const ScanMatcher::Result& m) const;
+  // Matches points_ to `map` from `start` (with the prior when configured);
+  // a refused match is the evaluation at `start`.
+  ScanMatcher::Result matchFrom(const LikelihoodFieldMap& map, const wheelchair_hw::Pose2D& start, bool& refused) const;
+  // sample_then_match: draws, matches and weighs particle i (safe to run for
+  // distinct i in parallel).
+  void sampleThenMatch(std::size_t i, const wheelchair_hw::Pose2D& delta, Proposal& out);
+  // match_then_sample: the match and proposal of particle `first` (and its
+  // identical copies), then one particle's draw from it.
+  void matchMode(std::size_t first, const wheelchair_hw::Pose2D& delta, Proposal& out) const;
+  void sampleFromMode(std::size_t i, const Proposal& mode);
   double normalizeWeights();  // returns Neff
   void resample();
   void insertScan(const PointCloud& cloud);
+  // The prior towards `pose` (information zero when there is none).
+  ScanMatcher::Prior priorAt(const wheelchair_hw::Pose2D& pose) const;
   bool matchAcceptable(const ScanMatcher::Result& r, const wheelchair_hw::Pose2D& from) const;
 
   Options pf_options_;
@@ -150,6 +189,9 @@ class ParticleFilterSlam : public SlamBackendBase {
   // After resampling: the particles that are copies of one parent (same pose,
   // same map), as [first, end) ranges of particles_; else one per particle.
   std::vector<std::size_t> group_starts_;
+  // The same for the particles as they are now (set by the insert, valid
+  // until the next update moves them); empty: all distinct.
+  std::vector<std::size_t> identical_starts_;
   std::size_t best_ = 0;
   uint64_t seed_ = 1;
   wheelchair_hw::Pose2D last_odometry_;  // at the last integration

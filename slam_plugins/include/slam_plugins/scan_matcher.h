@@ -43,10 +43,13 @@ class ScanMatcher {
     double rotation_search = 0.0;
     double rotation_search_step = 0.05;
     int search_stride = 4;
-    // With several starts, a later start (and its headings) must score this
-    // share better than the best so far to be preferred: where the map
-    // cannot tell them apart, the first start (the odometry) wins.
+    // With several starts, the best heading of every start scoring within
+    // refine_ratio of the lowest score is refined, and a later start must
+    // end with a cost this share below the earlier ones to be preferred:
+    // where the map cannot tell them apart, the first start (the odometry)
+    // wins. refine_ratio 1: refine only the best-scoring start.
     double start_margin = 0.0;
+    double refine_ratio = 1.0;
     // No search at all when the first start's mean score is already below
     // this share of the most a point can score (loss scale²): the common
     // case of a good prediction costs one evaluation. 0: always search.
@@ -107,6 +110,9 @@ class ScanMatcher {
   void accumulate(const DistanceField& field, const std::vector<wheelchair_hw::Point2D>& points,
                   const wheelchair_hw::Pose2D& pose, const Prior* prior, Normal& out) const;
   void finish(const Normal& n, std::size_t points, Result& r) const;
+  // Levenberg-Marquardt from `initial`.
+  Result refine(const DistanceField& field, const std::vector<wheelchair_hw::Point2D>& points,
+                const wheelchair_hw::Pose2D& initial, const Prior* prior) const;
   double searchScore(const DistanceField& field, const std::vector<wheelchair_hw::Point2D>& points,
                      const wheelchair_hw::Pose2D& pose, int stride, const Prior* prior) const;
 

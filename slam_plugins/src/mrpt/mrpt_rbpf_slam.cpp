@@ -4,6 +4,7 @@
 #include <mrpt/maps/CMultiMetricMapPDF.h>
 #include <mrpt/maps/COccupancyGridMap2D.h>
 #include <mrpt/maps/CSimpleMap.h>
+#include <mrpt/maps/CSimplePointsMap.h>
 #include <mrpt/poses/CPosePDFGaussian.h>
 #include <mrpt/random/RandomGenerators.h>
 #include <mrpt/slam/CMetricMapBuilderRBPF.h>
@@ -45,11 +46,11 @@ MrptRbpfSlam::~MrptRbpfSlam() = default;
 MrptRbpfSlam::Options MrptRbpfSlam::readOptions(const SlamConfig& config) {
   const ConfigReader r = config.backendReader();
   r.allowOnly({"proposal", "resampling", "resampling_threshold", "optimal_max_samples", "pow_factor",
-               "max_loglikelihood_range", "icp_min_quality", "icp_algorithm", "icp_max_iterations",
+               "max_loglikelihood_range", "icp_min_quality", "icp_map", "icp_algorithm", "icp_max_iterations",
                "icp_threshold_dist", "icp_threshold_ang", "icp_alfa", "icp_smallest_threshold_dist",
                "icp_only_unique_robust", "icp_decimation", "motion_a1", "motion_a2", "motion_a3", "motion_a4",
                "motion_min_std_xy", "motion_min_std_phi", "lf_sigma", "lf_decimation", "lf_max_distance", "lf_z_hit",
-               "lf_z_random", "occupancy_certainty", "range_std", "map_export", "verbose"});
+               "lf_z_random", "lf_cache", "occupancy_certainty", "range_std", "map_export", "verbose"});
   Options o;
   o.proposal = r.text("proposal", o.proposal);
   o.resampling = r.text("resampling", o.resampling);
@@ -58,6 +59,7 @@ MrptRbpfSlam::Options MrptRbpfSlam::readOptions(const SlamConfig& config) {
   o.pow_factor = r.number("pow_factor", o.pow_factor);
   o.max_loglikelihood_range = r.number("max_loglikelihood_range", o.max_loglikelihood_range);
   o.icp_min_quality = r.number("icp_min_quality", o.icp_min_quality);
+  o.icp_map = r.text("icp_map", o.icp_map);
   o.icp = MrptIcpOptions::read(r, o.icp);
   o.motion_a1 = r.number("motion_a1", o.motion_a1);
   o.motion_a2 = r.number("motion_a2", o.motion_a2);
@@ -70,6 +72,7 @@ MrptRbpfSlam::Options MrptRbpfSlam::readOptions(const SlamConfig& config) {
   o.lf_max_distance = r.number("lf_max_distance", o.lf_max_distance);
   o.lf_z_hit = r.number("lf_z_hit", o.lf_z_hit);
   o.lf_z_random = r.number("lf_z_random", o.lf_z_random);
+  o.lf_cache = r.boolean("lf_cache", o.lf_cache);
   o.occupancy_certainty = r.number("occupancy_certainty", o.occupancy_certainty);
   o.range_std = r.number("range_std", o.range_std);
   o.map_export = r.text("map_export", o.map_export);
@@ -87,6 +90,7 @@ MrptRbpfSlam::Options MrptRbpfSlam::readOptions(const SlamConfig& config) {
   if (!(o.pow_factor > 0.0 && o.pow_factor <= 1.0)) r.fail("pow_factor", "must be in (0, 1]");
   if (!(o.max_loglikelihood_range > 0.0)) r.fail("max_loglikelihood_range", "must be > 0");
   if (!(o.icp_min_quality >= 0.0 && o.icp_min_quality <= 1.0)) r.fail("icp_min_quality", "must be in [0, 1]");
+  if (o.icp_map != "grid" && o.icp_map != "points") r.fail("icp_map", "must be grid or points");
   if (!(o.motion_a1 >= 0.0)) r.fail("motion_a1", "must be >= 0");
   if (!(o.motion_a2 >= 0.0)) r.fail("motion_a2", "must be >= 0");
   if (!(o.motion_a3 >= 0.0)) r.fail("motion_a3", "must be >= 0");
@@ -136,7 +140,8 @@ void MrptRbpfSlam::configureBackend(const SlamConfig& config) {
   pf.max_loglikelihood_dyn_range = o.max_loglikelihood_range;
   pf.pfAuxFilterOptimal_MaximumSearchSamples = static_cast<unsigned int>(o.optimal_max_samples);
 
-  c.predictionOptions.pfOptimalProposal_mapSelection = 0;  // ICP against the grid
+  // ICP against the grid (0) or the points map (3).
+  c.predictionOptions.pfOptimalProposal_mapSelection = o.icp_map == "points" ? 3 : 0;
   c.predictionOptions.ICPGlobalAlign_MinQuality = static_cast<float>(o.icp_min_quality);
   c.predictionOptions.icp_params = MrptConversions::toIcpParams(o.icp);
 
@@ -154,8 +159,15 @@ void MrptRbpfSlam::configureBackend(const SlamConfig& config) {
   grid.likelihoodOpts.LF_zHit = static_cast<float>(o.lf_z_hit);
   grid.likelihoodOpts.LF_zRandom = static_cast<float>(o.lf_z_random);
   grid.likelihoodOpts.LF_maxRange = static_cast<float>(options().max_range);
-  grid.likelihoodOpts.enableLikelihoodCache = true;
+  grid.likelihoodOpts.enableLikelihoodCache = o.lf_cache;
   c.mapsInitializers.push_back(grid);
+  if (o.proposal == "icp" && o.icp_map == "points") {
+    mrpt::maps::CSimplePointsMap::TMapDefinition points;
+    points.insertionOpts.minDistBetweenLaserPoints = 0.02f;
+    points.insertionOpts.isPlanarMap = true;
+    points.genericMapParams.enableObservationLikelihood = false;  // weights from the grid alone
+    c.mapsInitializers.push_back(points);
+  }
 
   impl_ = std::make_unique<Impl>();
   impl_->builder = std::make_unique<mrpt::slam::CMetricMapBuilderRBPF>(c);

@@ -193,7 +193,51 @@ void expectConfigError(SlamConfig c, const std::string& key) {
   }
 }
 
+// A scan from `pose` (in the room frame) inside the box [-5, 5] x [-3, 3].
+wheelchair_hw::Scan boxScan(const Pose2D& pose, double stamp) {
+  wheelchair_hw::Scan scan;
+  scan.stamp = stamp;
+  scan.mount.fov = M_PI;
+  scan.mount.beams = 181;
+  scan.angle_min = -0.5 * M_PI;
+  scan.angle_increment = M_PI / 180.0;
+  for (int i = 0; i < 181; ++i) {
+    const double a = pose.theta + scan.angle_min + i * scan.angle_increment;
+    const double c = std::cos(a), s = std::sin(a);
+    double t = 1e9;
+    if (c > 1e-9) t = std::min(t, (5.0 - pose.x) / c);
+    if (c < -1e-9) t = std::min(t, (-5.0 - pose.x) / c);
+    if (s > 1e-9) t = std::min(t, (3.0 - pose.y) / s);
+    if (s < -1e-9) t = std::min(t, (-3.0 - pose.y) / s);
+    scan.ranges.push_back(static_cast<float>(t));
+  }
+  return scan;
+}
+
 }  // namespace
+
+TEST(MrptBackends, MrptPrintsOnlyWhenVerbose) {
+  for (const bool verbose : {false, true}) {
+    SlamConfig c = config("mrpt_icp");
+    c.params["verbose"] = verbose;
+    MrptIcpSlam slam;
+    ::testing::internal::CaptureStdout();
+    ::testing::internal::CaptureStderr();
+    slam.configure(c);
+    for (int k = 0; k < 5; ++k) {
+      const Pose2D p(-2.0 + 0.6 * k, 0.1 * k, 0.05 * k);
+      slam.addScan(boxScan(p, k), p);
+    }
+    const std::string console = ::testing::internal::GetCapturedStdout() + ::testing::internal::GetCapturedStderr();
+    EXPECT_EQ(slam.cost().integrations, 5u);
+    EXPECT_NEAR(slam.pose().x, 0.4, 0.05);
+    if (verbose) {
+      EXPECT_NE(console, "");
+    } else {
+      EXPECT_EQ(console, "");
+    }
+  }
+}
 
 TEST(MrptConversions, RangeScanKeepsEveryReturnWhereItWas) {
   // A 270 deg LiDAR, mounted rotated and off-centre, with dropped beams and beams without return.
