@@ -48,6 +48,39 @@ grazing angles it slips past cell corners: the beams that differ by more than a 
 with how far ours is from an exact march on those same beams (0 means MRPT is the one off)." \
   rosrun wheelchair_sim sim_bench
 
+# The SLAM comparison of issue 3 (docs/slam_results.md): every backend on the
+# Freiburg datasets and the simulated ones, one run at a time on one thread,
+# written to build/slam_compare; its tables go into the record and to stdout.
+# It runs once (it takes a quarter of an hour or more); BENCH_SLAM=0 skips it.
+if [ "${BENCH_SLAM:-1}" != 0 ]; then
+  root=$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)
+  slam_out=$root/build/slam_compare
+  slam_cmd=(rosrun slam_plugins slam_compare --datasets intel,aces,mit-csail,sim_freiburg079,sim_small_room
+            --jobs 1 --threads 1 --out "$slam_out")
+  echo "== SLAM comparison (slam_compare), into $slam_out" >&2
+  rm -rf "$slam_out"
+  "${slam_cmd[@]}" >&2
+  {
+    echo "## SLAM backends on the Freiburg datasets (slam_plugins slam_compare)"
+    echo
+    echo "Goal: the best backend at or below Cartographer's relation errors (Intel 0.0229 m / 0.453°,"
+    echo "ACES 0.0375 m / 0.373°, MIT CSAIL 0.0319 m / 0.369°) at Intel >= 15x, ACES >= 33x, CSAIL >= 12x"
+    echo "real time on one core; likelihood_field >= 1000x on ACES and Intel with ACES <= 0.043 m;"
+    echo "particle_filter (30 particles) >= 40x with Intel <= 0.05 m; no backend diverges."
+    echo
+    echo "One run of every backend on every dataset; the speed by CPU (data s / CPU s of the run) is the"
+    echo "one that other processes on the machine do not disturb. Discussion: docs/slam_results.md."
+    echo "Full report with CPU/RAM plots: build/slam_compare/report.md."
+    echo
+    echo "Command: \`${slam_cmd[*]}\`"
+    echo
+    # The report's tables, without its plots (binary files stay in build/).
+    grep -v '^!\[' "$slam_out/report.md" | sed 's/^### /#### /; s/^## /### /; /^# SLAM backends compared/d'
+    echo
+  } >> "$tmp"
+  grep -v '^!\[' "$slam_out/report.md"
+fi
+
 mv "$tmp" "$out"
 trap - EXIT
 echo "benchmark record written to $out"

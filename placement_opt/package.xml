@@ -14,5 +14,15 @@
   <depend>wheelchair_hw</depend>
   <depend>wheelchair_sim</depend>
   <depend>slam_plugins</depend>
+  <depend>roscpp</depend>
+  <depend>nodelet</depend>
+  <depend>pluginlib</depend>
+  <depend>std_msgs</depend>
+  <depend>visualization_msgs</depend>
   <test_depend>rosunit</test_depend>
+  <test_depend>rostest</test_depend>
+
+  <export>
+    <nodelet plugin="${prefix}/nodelet_plugins.xml"/>
+  </export>
 </package>

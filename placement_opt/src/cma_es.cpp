@@ -12,6 +12,23 @@
 
 namespace placement_opt {
 
+void CmaEs::configure(const wheelchair_hw::ConfigReader& r) {
+  r.allowOnly({"population", "initial_std", "margin", "stall_generations", "idle_generations", "bipop", "max_population_doublings"});
+  options_.population = r.integer("population", options_.population);
+  options_.initial_std = r.number("initial_std", options_.initial_std);
+  options_.margin = r.number("margin", options_.margin);
+  options_.stall_generations = r.integer("stall_generations", options_.stall_generations);
+  options_.idle_generations = r.integer("idle_generations", options_.idle_generations);
+  options_.bipop = r.boolean("bipop", options_.bipop);
+  options_.max_population_doublings = r.integer("max_population_doublings", options_.max_population_doublings);
+  if (options_.population < 0) r.fail("population", "must be >= 0 (0: 4 + floor(3 ln N))");
+  if (!(options_.initial_std > 0.0 && options_.initial_std <= 1.0)) r.fail("initial_std", "must be in (0, 1]");
+  if (!(options_.margin >= 0.0 && options_.margin < 0.5)) r.fail("margin", "must be in [0, 0.5)");
+  if (options_.stall_generations < 1) r.fail("stall_generations", "must be >= 1");
+  if (options_.idle_generations < 1) r.fail("idle_generations", "must be >= 1");
+  if (options_.max_population_doublings < 0) r.fail("max_population_doublings", "must be >= 0");
+}
+
 namespace {
 constexpr double kEps = 1e-9;
 

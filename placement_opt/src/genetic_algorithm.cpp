@@ -11,6 +11,28 @@
 
 namespace placement_opt {
 
+void GeneticAlgorithm::configure(const wheelchair_hw::ConfigReader& r) {
+  r.allowOnly({"population", "elites", "tournament", "crossover_rate", "mutation_rate", "extra_step", "gene_reset_rate", "clone_retries", "stall_generations"});
+  options_.population = r.integer("population", options_.population);
+  options_.elites = r.integer("elites", options_.elites);
+  options_.tournament = r.integer("tournament", options_.tournament);
+  options_.crossover_rate = r.number("crossover_rate", options_.crossover_rate);
+  options_.mutation_rate = r.number("mutation_rate", options_.mutation_rate);
+  options_.extra_step = r.number("extra_step", options_.extra_step);
+  options_.gene_reset_rate = r.number("gene_reset_rate", options_.gene_reset_rate);
+  options_.clone_retries = r.integer("clone_retries", options_.clone_retries);
+  options_.stall_generations = r.integer("stall_generations", options_.stall_generations);
+  if (options_.population < 2) r.fail("population", "must be >= 2");
+  if (options_.elites < 0 || options_.elites >= options_.population) r.fail("elites", "must be in [0, population)");
+  if (options_.tournament < 1) r.fail("tournament", "must be >= 1");
+  if (!(options_.crossover_rate >= 0.0 && options_.crossover_rate <= 1.0)) r.fail("crossover_rate", "must be in [0, 1]");
+  if (!(options_.mutation_rate >= 0.0 && options_.mutation_rate <= 1.0)) r.fail("mutation_rate", "must be in [0, 1]");
+  if (!(options_.extra_step >= 0.0 && options_.extra_step < 1.0)) r.fail("extra_step", "must be in [0, 1)");
+  if (!(options_.gene_reset_rate >= 0.0 && options_.gene_reset_rate <= 1.0)) r.fail("gene_reset_rate", "must be in [0, 1]");
+  if (options_.clone_retries < 0) r.fail("clone_retries", "must be >= 0");
+  if (options_.stall_generations < 1) r.fail("stall_generations", "must be >= 1");
+}
+
 namespace {
 struct Member {
   PlacementState state;

@@ -4,6 +4,13 @@
 
 namespace placement_opt {
 
+void HillClimber::configure(const wheelchair_hw::ConfigReader& r) {
+  r.allowOnly({"restarts", "stop_after_restarts"});
+  options_.restarts = r.integer("restarts", options_.restarts);
+  options_.stop_after_restarts = r.boolean("stop_after_restarts", options_.stop_after_restarts);
+  if (options_.restarts < 1) r.fail("restarts", "must be >= 1");
+}
+
 void HillClimber::run(const StateSpace& space, Evaluator& evaluator, uint64_t seed, Trace& trace) {
   std::mt19937_64 rng(seed);
   for (int restart = 0;; ++restart) {

@@ -108,6 +108,31 @@ std::string SimSlamObjective::configJson() const {
   return j.str();
 }
 
+SimSlamObjective::Recording SimSlamObjective::record(const std::vector<SensorMount>& mounts) const {
+  auto circuit = wheelchair_sim::Circuit::load(circuits_[0], options_.model);
+  wheelchair_sim::Simulation::Options sim_options;
+  sim_options.seed = options_.seed;
+  if (!circuit->start(sim_options.start) && !worlds_[0]->defaultStart(sim_options.start)) {
+    throw ConfigError(options_.worlds[0], "start", "neither the circuit nor the world gives a start pose");
+  }
+  wheelchair_sim::Simulation sim(worlds_[0], options_.model, mounts, wheelchair_sim::OdometryNoise::create(options_.noise),
+                                 sim_options);
+  slam_plugins::SlamConfig slam_config = options_.slam;
+  slam_config.options.seed = options_.seed;
+  auto slam = slam_plugins::BackendRegistry::create(slam_config.plugin);
+  slam->configure(slam_config);
+  Drive drive;
+  drive.slam = slam.get();
+  wheelchair_sim::CircuitRunner::run(sim, *circuit, &drive);
+  Recording r;
+  r.start = sim_options.start;
+  r.map = slam->map();
+  r.slam = options_.trajectory == "online" ? drive.online : slam->trajectory();
+  const wheelchair_hw::Pose2D to_map = sim_options.start.inverse();
+  for (const StampedPose& p : drive.truth) r.truth.push_back({p.stamp, to_map * p.pose});
+  return r;
+}
+
 Score SimSlamObjective::evaluate(const StateSpace& space, const PlacementState& state) const {
   return evaluateMounts(space.mounts(state, options_.sensor));
 }

@@ -10,6 +10,26 @@
 
 namespace placement_opt {
 
+void SimulatedAnnealing::configure(const wheelchair_hw::ConfigReader& r) {
+  r.allowOnly({"batch", "initial_acceptance", "calibration_moves", "final_ratio", "cycle_steps", "stall_steps", "reheat_ratio", "reheats_per_restart"});
+  options_.batch = r.integer("batch", options_.batch);
+  options_.initial_acceptance = r.number("initial_acceptance", options_.initial_acceptance);
+  options_.calibration_moves = r.integer("calibration_moves", options_.calibration_moves);
+  options_.final_ratio = r.number("final_ratio", options_.final_ratio);
+  options_.cycle_steps = r.integer("cycle_steps", options_.cycle_steps);
+  options_.stall_steps = r.integer("stall_steps", options_.stall_steps);
+  options_.reheat_ratio = r.number("reheat_ratio", options_.reheat_ratio);
+  options_.reheats_per_restart = r.integer("reheats_per_restart", options_.reheats_per_restart);
+  if (options_.batch < 1) r.fail("batch", "must be >= 1");
+  if (!(options_.initial_acceptance > 0.0 && options_.initial_acceptance < 1.0)) r.fail("initial_acceptance", "must be in (0, 1)");
+  if (options_.calibration_moves < 1) r.fail("calibration_moves", "must be >= 1");
+  if (!(options_.final_ratio > 0.0 && options_.final_ratio < 1.0)) r.fail("final_ratio", "must be in (0, 1)");
+  if (options_.cycle_steps < 1) r.fail("cycle_steps", "must be >= 1");
+  if (options_.stall_steps < 1) r.fail("stall_steps", "must be >= 1");
+  if (!(options_.reheat_ratio > 0.0 && options_.reheat_ratio <= 1.0)) r.fail("reheat_ratio", "must be in (0, 1]");
+  if (options_.reheats_per_restart < 0) r.fail("reheats_per_restart", "must be >= 0");
+}
+
 void SimulatedAnnealing::run(const StateSpace& space, Evaluator& evaluator, uint64_t seed, Trace& trace) {
   std::mt19937_64 rng(seed);
   std::uniform_real_distribution<double> uniform(0.0, 1.0);

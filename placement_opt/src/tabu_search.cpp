@@ -9,6 +9,18 @@
 
 namespace placement_opt {
 
+void TabuSearch::configure(const wheelchair_hw::ConfigReader& r) {
+  r.allowOnly({"tenure", "tenure_spread", "stall_steps", "sample"});
+  options_.tenure = r.integer("tenure", options_.tenure);
+  options_.tenure_spread = r.integer("tenure_spread", options_.tenure_spread);
+  options_.stall_steps = r.integer("stall_steps", options_.stall_steps);
+  options_.sample = r.integer("sample", options_.sample);
+  if (options_.tenure < 0) r.fail("tenure", "must be >= 0");
+  if (options_.tenure_spread < 0) r.fail("tenure_spread", "must be >= 0");
+  if (options_.stall_steps < 1) r.fail("stall_steps", "must be >= 1");
+  if (options_.sample < 0) r.fail("sample", "must be >= 0 (0: every neighbour)");
+}
+
 namespace {
 // A move's attribute: which variable it changed and the value it left.
 struct Attribute {

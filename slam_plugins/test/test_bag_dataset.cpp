@@ -8,6 +8,7 @@
 #include <tf2_msgs/TFMessage.h>
 
 #include <cmath>
+#include <cstdlib>
 #include <fstream>
 #include <string>
 
@@ -69,10 +70,10 @@ std::string writeBag(const std::string& name, int scans) {
   return path;
 }
 
-int runTool(const std::string& args) {
+int runTool(const std::string& args, const std::string& stdout_file = "/dev/null") {
   // stderr kept for a look with KEEP_TEST_OUTPUT=1.
   static const std::string log = wheelchair_hw::testing::scratchRoot() + "/slam_eval.stderr";
-  const int status = std::system((std::string(SLAM_EVAL) + " " + args + " > /dev/null 2>> " + log).c_str());
+  const int status = std::system((std::string(SLAM_EVAL) + " " + args + " > " + stdout_file + " 2>> " + log).c_str());
   return WIFEXITED(status) ? WEXITSTATUS(status) : -1;
 }
 }  // namespace
@@ -130,4 +131,25 @@ TEST(SlamEval, BadInputExitsWithStatusTwoAndWritesNothing) {
     EXPECT_NE(::stat((dir + o).c_str(), &st), 0) << o << " was created";
   }
   EXPECT_EQ(runTool("--plugin likelihood_field --bag " + good + " --out " + dir + "/ok"), 0);
+}
+
+TEST(SlamEval, LastLineHasTheDocumentedKeysWithWallAndCpuTime) {
+  const std::string dir = wheelchair_hw::testing::scratchDir();
+  const std::string good = writeBag("keys.bag", 6);
+  ASSERT_EQ(runTool("--plugin likelihood_field --bag " + good + " --out " + dir + "/o", dir + "/stdout.txt"), 0);
+  std::ifstream in(dir + "/stdout.txt");
+  std::string line, last;
+  while (std::getline(in, line)) {
+    if (!line.empty()) last = line;
+  }
+  for (const char* key : {"plugin", "dataset", "trans_mean", "trans_std", "rot_mean_deg", "rot_std_deg", "trans_sq",
+                          "rot_sq", "relations_used", "relations_skipped", "data_s", "wall_s", "rtf", "cpu_s",
+                          "rtf_cpu", "peak_rss_mb"}) {
+    EXPECT_NE(last.find("\"" + std::string(key) + "\": "), std::string::npos) << key << " missing in " << last;
+  }
+  // CPU seconds are a number, never negative (the run may take less than a tick).
+  const std::size_t at = last.find("\"cpu_s\": ");
+  ASSERT_NE(at, std::string::npos);
+  const double cpu_s = std::strtod(last.c_str() + at + 9, nullptr);
+  EXPECT_GE(cpu_s, 0.0) << last;
 }

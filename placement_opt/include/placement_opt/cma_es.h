@@ -57,6 +57,8 @@ class CmaEs : public Optimiser {
   CmaEs() = default;
   explicit CmaEs(const Options& options) : options_(options) {}
   std::string name() const override { return "cma_es"; }
+  void configure(const wheelchair_hw::ConfigReader& reader) override;
+  const Options& options() const { return options_; }
   void run(const StateSpace& space, Evaluator& evaluator, uint64_t seed, Trace& trace) override;
 
  private:

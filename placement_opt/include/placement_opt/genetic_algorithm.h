@@ -38,6 +38,8 @@ class GeneticAlgorithm : public Optimiser {
   GeneticAlgorithm() = default;
   explicit GeneticAlgorithm(const Options& options) : options_(options) {}
   std::string name() const override { return "genetic"; }
+  void configure(const wheelchair_hw::ConfigReader& reader) override;
+  const Options& options() const { return options_; }
   void run(const StateSpace& space, Evaluator& evaluator, uint64_t seed, Trace& trace) override;
 
  private:

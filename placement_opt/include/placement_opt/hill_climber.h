@@ -21,6 +21,8 @@ class HillClimber : public Optimiser {
   HillClimber() = default;
   explicit HillClimber(const Options& options) : options_(options) {}
   std::string name() const override { return "hill_climber"; }
+  void configure(const wheelchair_hw::ConfigReader& reader) override;
+  const Options& options() const { return options_; }
   void run(const StateSpace& space, Evaluator& evaluator, uint64_t seed, Trace& trace) override;
 
  private:

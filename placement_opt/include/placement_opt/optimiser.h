@@ -8,6 +8,7 @@
 #include "placement_opt/evaluator.h"
 #include "placement_opt/state_space.h"
 #include "placement_opt/trace.h"
+#include "wheelchair_hw/config_reader.h"
 
 namespace placement_opt {
 
@@ -18,6 +19,9 @@ class Optimiser {
  public:
   virtual ~Optimiser() = default;
   virtual std::string name() const = 0;
+  // Reads the optimiser's own keys (its section of an optimisation config);
+  // an unknown key or a bad value is a wheelchair_hw::ConfigError.
+  virtual void configure(const wheelchair_hw::ConfigReader& reader) = 0;
   // Runs until the evaluator's budget is spent or the method has nothing left to try.
   virtual void run(const StateSpace& space, Evaluator& evaluator, uint64_t seed, Trace& trace) = 0;
 

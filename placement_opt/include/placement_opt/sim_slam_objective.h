@@ -9,7 +9,9 @@
 #include "placement_opt/state_space.h"
 #include "slam_plugins/placement_objective.h"
 #include "slam_plugins/slam_config.h"
+#include "wheelchair_hw/occupancy_grid.h"
 #include "wheelchair_hw/sensor_mount.h"
+#include "wheelchair_hw/stamped_pose.h"
 #include "wheelchair_hw/wheelchair_model.h"
 #include "wheelchair_sim/world.h"
 
@@ -42,7 +44,18 @@ class SimSlamObjective {
   // Loads the worlds and checks the circuits; throws wheelchair_hw::ConfigError.
   explicit SimSlamObjective(const Options& options);
 
+  // One drive of the first world with the first repeat's seed, kept for
+  // pictures: the SLAM's map and poses (in its map frame, which starts at the
+  // start pose) and the ground truth in that frame.
+  struct Recording {
+    wheelchair_hw::OccupancyGrid map;
+    std::vector<wheelchair_hw::StampedPose> slam, truth;
+    wheelchair_hw::Pose2D start;  // the start pose in the world
+  };
+
   Score evaluate(const StateSpace& space, const PlacementState& state) const;
+  // Throws what the drive throws (wheelchair_hw::ConfigError, std::runtime_error).
+  Recording record(const std::vector<wheelchair_hw::SensorMount>& mounts) const;
   Score evaluateMounts(const std::vector<wheelchair_hw::SensorMount>& mounts) const;
   // Everything that changes a score, as JSON: what the store's key hashes.
   std::string configJson() const;

@@ -34,6 +34,8 @@ class SimulatedAnnealing : public Optimiser {
   SimulatedAnnealing() = default;
   explicit SimulatedAnnealing(const Options& options) : options_(options) {}
   std::string name() const override { return "simulated_annealing"; }
+  void configure(const wheelchair_hw::ConfigReader& reader) override;
+  const Options& options() const { return options_; }
   void run(const StateSpace& space, Evaluator& evaluator, uint64_t seed, Trace& trace) override;
 
  private:

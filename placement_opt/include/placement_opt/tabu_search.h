@@ -27,6 +27,8 @@ class TabuSearch : public Optimiser {
   TabuSearch() = default;
   explicit TabuSearch(const Options& options) : options_(options) {}
   std::string name() const override { return "tabu"; }
+  void configure(const wheelchair_hw::ConfigReader& reader) override;
+  const Options& options() const { return options_; }
   void run(const StateSpace& space, Evaluator& evaluator, uint64_t seed, Trace& trace) override;
 
  private:

@@ -28,6 +28,10 @@ class SlamEvaluation {
     std::string json;  // the tool's last line
     double data_s = 0.0;
     double wall_s = 0.0;
+    // User + system CPU seconds of the whole process (every thread, from
+    // getrusage) over the same span as wall_s: on a shared machine data_s /
+    // cpu_s is the real-time factor that other processes do not disturb.
+    double cpu_s = 0.0;
     double peak_rss_mb = 0.0;
     double mean_cpu_percent = 0.0;
     bool has_relations = false;

@@ -1,9 +1,11 @@
 #include "slam_plugins/slam_evaluation.h"
 
+#include <sys/resource.h>
 #include <sys/stat.h>
 
 #include <cerrno>
 #include <chrono>
+#include <cmath>
 #include <cstring>
 #include <stdexcept>
 
@@ -22,6 +24,14 @@ using wheelchair_hw::JsonObject;
 using wheelchair_hw::StampedPose;
 
 namespace {
+// User + system CPU seconds used so far by every thread of this process.
+double processCpuSeconds() {
+  struct rusage usage;
+  if (::getrusage(RUSAGE_SELF, &usage) != 0) return NAN;
+  auto seconds = [](const timeval& t) { return static_cast<double>(t.tv_sec) + 1e-6 * static_cast<double>(t.tv_usec); };
+  return seconds(usage.ru_utime) + seconds(usage.ru_stime);
+}
+
 void makeDirectories(const std::string& dir) {
   std::string path;
   std::size_t start = 0;
@@ -87,6 +97,7 @@ SlamEvaluation::Result SlamEvaluation::run(SlamBackend& backend, const std::stri
   ResourceSampler sampler(sampler_options);
   sampler.start();
   r.online.reserve(data.scans.size());
+  const double cpu0 = processCpuSeconds();
   const auto t0 = std::chrono::steady_clock::now();
   for (std::size_t i = 0; i < data.scans.size(); ++i) {
     backend.addScan(data.scans[i], data.odometry[i]);
@@ -94,6 +105,7 @@ SlamEvaluation::Result SlamEvaluation::run(SlamBackend& backend, const std::stri
   }
   r.revised = backend.trajectory();
   r.wall_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+  r.cpu_s = processCpuSeconds() - cpu0;
   sampler.stop();
   r.peak_rss_mb = sampler.peakRssMb();
   r.mean_cpu_percent = sampler.meanCpuPercent();
@@ -152,6 +164,8 @@ SlamEvaluation::Result SlamEvaluation::run(SlamBackend& backend, const std::stri
   line.add("data_s", r.data_s, "%.2f")
       .add("wall_s", r.wall_s, "%.3f")
       .add("rtf", r.wall_s > 0.0 ? r.data_s / r.wall_s : NAN, "%.1f")
+      .add("cpu_s", r.cpu_s, "%.3f")
+      .add("rtf_cpu", r.cpu_s > 0.0 ? r.data_s / r.cpu_s : NAN, "%.1f")
       .add("peak_rss_mb", r.peak_rss_mb, "%.1f");
   if (r.has_ground_truth) {
     line.add("ate_rmse", r.ate.aligned.rmse, "%.6g")

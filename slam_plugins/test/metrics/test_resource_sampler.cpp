@@ -1,6 +1,8 @@
 // ResourceSampler on this process and on a child.
 #include <gtest/gtest.h>
+#include <sys/resource.h>
 #include <sys/wait.h>
+#include <time.h>
 #include <unistd.h>
 
 #include <chrono>
@@ -26,6 +28,16 @@ void busyFor(double seconds) {
   }
 }
 
+double processCpuSeconds() {
+  timespec t{};
+  clock_gettime(CLOCK_PROCESS_CPUTIME_ID, &t);
+  return t.tv_sec + 1e-9 * t.tv_nsec;
+}
+
+double since(std::chrono::steady_clock::time_point t0) {
+  return std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+}
+
 }  // namespace
 
 TEST(ResourceSampler, ReadsThisProcess) {
@@ -40,6 +52,8 @@ TEST(ResourceSampler, SamplesCpuAndMemoryOfABusyProcess) {
   ResourceSampler::Options o;
   o.period_s = 0.1;
   ResourceSampler s(o);
+  const double cpu0 = processCpuSeconds();
+  const auto t0 = std::chrono::steady_clock::now();
   s.start();
   EXPECT_TRUE(s.running());
   busyFor(0.35);
@@ -47,14 +61,16 @@ TEST(ResourceSampler, SamplesCpuAndMemoryOfABusyProcess) {
   std::memset(block.data(), 1, block.size());
   busyFor(0.35);
   s.stop();
+  // What the process really got (a loaded machine gives a busy loop less than a core).
+  const double got_percent = 100.0 * (processCpuSeconds() - cpu0) / since(t0);
   EXPECT_FALSE(s.running());
   const auto samples = s.samples();
   ASSERT_GE(samples.size(), 5u);
   for (std::size_t i = 1; i < samples.size(); ++i) EXPECT_GT(samples[i].t_s, samples[i - 1].t_s);
   EXPECT_NEAR(samples.back().t_s, 0.7, 0.3);
-  // One core busy: near 100 % (a loaded machine may steal some).
-  EXPECT_GT(s.meanCpuPercent(), 40.0);
-  EXPECT_LT(s.meanCpuPercent(), 250.0);
+  // One thread busy: the sampler sees the share of a core it really got.
+  EXPECT_NEAR(s.meanCpuPercent(), got_percent, 25.0);
+  EXPECT_GT(got_percent, 10.0);
   EXPECT_GT(s.peakRssMb() - samples.front().rss_mb, 80.0);
   EXPECT_FALSE(s.targetExited());
 
@@ -102,6 +118,7 @@ TEST(ResourceSampler, RestartClearsAndStopIsIdempotent) {
 }
 
 TEST(ResourceSampler, FollowsAnotherProcessUntilItExits) {
+  const auto t0 = std::chrono::steady_clock::now();
   const pid_t child = ::fork();
   ASSERT_GE(child, 0);
   if (child == 0) {
@@ -114,14 +131,21 @@ TEST(ResourceSampler, FollowsAnotherProcessUntilItExits) {
   ResourceSampler s(o);
   s.start();
   int status = 0;
-  ::waitpid(child, &status, 0);  // reaped: /proc/<child> goes away
+  rusage usage{};
+  ::wait4(child, &status, 0, &usage);  // reaped: /proc/<child> goes away
+  const double lived = since(t0);
+  const double got_percent = 100.0 *
+                             (usage.ru_utime.tv_sec + 1e-6 * usage.ru_utime.tv_usec + usage.ru_stime.tv_sec +
+                              1e-6 * usage.ru_stime.tv_usec) /
+                             lived;
   std::this_thread::sleep_for(std::chrono::milliseconds(200));
   EXPECT_TRUE(s.targetExited());
   s.stop();
   const auto samples = s.samples();
   ASSERT_GE(samples.size(), 3u);
   EXPECT_LT(samples.back().t_s, 0.45);
-  EXPECT_GT(s.meanCpuPercent(), 30.0);
+  EXPECT_NEAR(s.meanCpuPercent(), got_percent, 30.0);
+  EXPECT_GT(got_percent, 10.0);
 }
 
 TEST(ResourceSampler, NoSuchProcess) {
