@@ -70,11 +70,15 @@ test: setup build
 	@grep -E "^\[  FAILED  \] [A-Za-z]|FAILURE:|ERROR:" $(BUILD)/run_tests.log | sort -u || true
 	@$(DEVEL) && /usr/bin/python3 $(CURDIR)/.ci/test_summary.py $(BUILD)/test_results
 
-# The main job: a simulated circuit with the default sensor; writes picture and figures.
+# The main job: the placement optimisation of the dissertation's use case 1
+# (one LiDAR; perimeter, orientation and FOV free) with a budget that takes
+# about three minutes on two cores; writes build/demo/report.md and prints the best placement.
+DEMO_BUDGET ?= 1200
 demo: setup build
-	@$(DEVEL) && rosrun wheelchair_sim run_circuit --world small_room --circuit back_and_forth \
-	  --seed 1 --out $(BUILD)/demo --plot
-	@echo "demo output in $(BUILD)/demo"
+	@rm -rf $(BUILD)/demo
+	@$(DEVEL) && rosrun placement_opt optimise --config $(CURDIR)/placement_opt/config/use_case_1.yaml \
+	  --out $(BUILD)/demo --budget $(DEMO_BUDGET) --workers $(JOBS)
+	@echo "demo report: $(BUILD)/demo/report.md"
 
 # Benchmarks: prints their JSON lines and keeps a record in docs/benchmarks.md.
 bench: setup build
