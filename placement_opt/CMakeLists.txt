@@ -50,7 +50,7 @@ target_link_libraries(objective_server placement_core)
 add_executable(optimise tools/optimise_main.cpp)
 target_link_libraries(optimise placement_core)
 target_compile_definitions(optimise PRIVATE PLACEMENT_REPORT_SCRIPT="${CMAKE_CURRENT_SOURCE_DIR}/scripts/placement_report")
-catkin_install_python(PROGRAMS scripts/placement_report scripts/optimiser_benchmark DESTINATION ${CATKIN_PACKAGE_BIN_DESTINATION})
+catkin_install_python(PROGRAMS scripts/placement_report scripts/optimiser_benchmark scripts/placement_speed DESTINATION ${CATKIN_PACKAGE_BIN_DESTINATION})
 
 # --- ROS: the Optimiser nodelet ---
 # placement_opt_ros: what the nodelet publishes and its parameters (src/ros/,

@@ -108,3 +108,32 @@ TEST(Optimiser, RegistryKnowsItsNames) {
   for (const std::string& n : Optimiser::names()) EXPECT_EQ(Optimiser::create(n)->name(), n);
   EXPECT_THROW(Optimiser::create("random_walk"), std::invalid_argument);
 }
+
+TEST(BatchEvaluator, AThrowingEvaluationIsStoredAsFailedAndTheRunGoesOn) {
+  const StateSpace space = space1();
+  const std::string path = wheelchair_hw::testing::scratchDir() + "/throwing.sqlite";
+  // The objective throws for every state facing left of forward.
+  auto objective = [](const PlacementState& s) {
+    if (s.sensors[0].yaw_deg > 0.0) throw std::runtime_error("SLAM diverged");
+    return analyticScore(s);
+  };
+  Trace t;
+  {
+    EvaluationStore store(path, "{\"objective\": \"throwing\"}");
+    BatchEvaluator e(objective, 200, 2, &store);
+    HillClimber().run(space, e, 5, t);
+    EXPECT_EQ(e.used(), 200u);  // the run went on to its budget
+  }
+  std::size_t failed = 0;
+  EvaluationStore store(path, "{\"objective\": \"throwing\"}");
+  EXPECT_EQ(store.size(), 200u);
+  for (const auto& row : store.all()) {
+    if (row.score.ok) continue;
+    ++failed;
+    EXPECT_EQ(row.score.reason, "evaluation threw: SLAM diverged");
+  }
+  EXPECT_GT(failed, 0u);
+  ASSERT_TRUE(t.hasBest());
+  EXPECT_TRUE(t.bestScore().ok);
+  EXPECT_LE(t.best().sensors[0].yaw_deg, 0.0);
+}
