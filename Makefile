@@ -29,9 +29,9 @@ APT_PACKAGES := \
   liburdfdom-dev liburdfdom-headers-dev liburdfdom-tools libeigen3-dev libyaml-cpp-dev \
   libgtest-dev googletest libsqlite3-dev sqlite3 zlib1g-dev libpng-dev \
   libceres-dev liboctomap-dev octomap-tools libompl-dev libmrpt-dev liblcm-dev liblcm-bin \
-  python3-can python3-serial rviz xvfb
+  python3-can python3-serial rviz xvfb clang-14 libfuzzer-14-dev libclang-rt-14-dev
 
-.PHONY: all setup build test demo bench clean
+.PHONY: all setup build test demo bench fuzz clean
 
 all: build
 
@@ -81,8 +81,19 @@ demo: setup build
 	@echo "demo report: $(BUILD)/demo/report.md"
 
 # Benchmarks: prints their JSON lines and keeps a record in docs/benchmarks.md.
+# Optuna (for the optimiser comparison) lives only in its own virtualenv.
+BENCH_VENV := $(BUILD)/bench_venv
+OPTUNA_VERSION := 5.0.0
 bench: setup build
-	@$(DEVEL) && bash $(CURDIR)/docs/run_benchmarks.sh $(CURDIR)/docs/benchmarks.md
+	@[ -e $(BENCH_VENV)/.optuna-$(OPTUNA_VERSION) ] || { echo "make bench: installing optuna==$(OPTUNA_VERSION) into $(BENCH_VENV)"; \
+	  [ -x $(BENCH_VENV)/bin/python ] || /usr/bin/python3 -m venv $(BENCH_VENV); \
+	  $(BENCH_VENV)/bin/pip install --quiet --disable-pip-version-check optuna==$(OPTUNA_VERSION) && \
+	  touch $(BENCH_VENV)/.optuna-$(OPTUNA_VERSION); }
+	@$(DEVEL) && BENCH_PYTHON=$(BENCH_VENV)/bin/python bash $(CURDIR)/docs/run_benchmarks.sh $(CURDIR)/docs/benchmarks.md
+
+# libFuzzer targets of the drivers' decoders (wheelchair_hw/fuzz), FUZZ_SECONDS each (default 300).
+fuzz: setup
+	@FUZZ_OUT=$(BUILD)/fuzz bash $(CURDIR)/wheelchair_hw/fuzz/run_fuzzers.sh
 
 clean:
 	rm -rf $(BUILD)

@@ -51,11 +51,13 @@ with how far ours is from an exact march on those same beams (0 means MRPT is th
 # The SLAM comparison of issue 3 (docs/slam_results.md): every backend on the
 # Freiburg datasets and the simulated ones, one run at a time on one thread,
 # written to build/slam_compare; its tables go into the record and to stdout.
-# It runs once (it takes a quarter of an hour or more); BENCH_SLAM=0 skips it.
+# It runs once (about half an hour on 2 busy cores: mrpt_rbpf on MIT CSAIL alone
+# takes minutes); BENCH_SLAM=0 skips it.
 if [ "${BENCH_SLAM:-1}" != 0 ]; then
   root=$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)
   slam_out=$root/build/slam_compare
   slam_cmd=(rosrun slam_plugins slam_compare --datasets intel,aces,mit-csail,sim_freiburg079,sim_small_room
+            --dataset-config "aces=$root/slam_plugins/config/freiburg_aces.yaml"
             --jobs 1 --threads 1 --out "$slam_out")
   echo "== SLAM comparison (slam_compare), into $slam_out" >&2
   rm -rf "$slam_out"
@@ -69,7 +71,7 @@ if [ "${BENCH_SLAM:-1}" != 0 ]; then
     echo "particle_filter (30 particles) >= 40x with Intel <= 0.05 m; no backend diverges."
     echo
     echo "One run of every backend on every dataset; the speed by CPU (data s / CPU s of the run) is the"
-    echo "one that other processes on the machine do not disturb. Discussion: docs/slam_results.md."
+    echo "one other processes on the machine disturb least. Discussion: docs/slam_results.md."
     echo "Full report with CPU/RAM plots: build/slam_compare/report.md."
     echo
     echo "Command: \`${slam_cmd[*]}\`"
@@ -79,6 +81,45 @@ if [ "${BENCH_SLAM:-1}" != 0 ]; then
     echo
   } >> "$tmp"
   grep -v '^!\[' "$slam_out/report.md"
+fi
+
+bench "RPLidar decoder (wheelchair_hw rplidar_decoder_bench)" \
+  "decoding >= 100x the A3's 16 kHz sample rate on one core; last byte of a revolution to the Scan <= 2 ms" \
+  "Synthetic streams of each answer type (standard nodes, express, dense and ultra capsules), decoded
+and turned into Scans; latency from the last byte of the packet that completes a revolution." \
+  rosrun wheelchair_hw rplidar_decoder_bench
+
+# The placement optimiser of issue 4: one evaluation's wall time (a process of
+# its own, one core), use case 1 in full on two workers, and every optimiser
+# against Optuna's TPE at 500 evaluations over 5 seeds. BENCH_PLACEMENT=0 skips it.
+if [ "${BENCH_PLACEMENT:-1}" != 0 ]; then
+  root=$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)
+  bench "Placement objective and use case 1 (placement_opt placement_speed)" \
+    "one evaluation (small room, back_and_forth, one sensor, likelihood_field, one repeat) <= 0.1 s wall on one core; use case 1 in full (>= 70 restarts) <= 15 min on two cores" \
+    "evaluation_wall_s_median (and _cpu_s_, which a loaded machine does not inflate): median of 7 runs of evaluate with the default front sensor. The use-case run is
+optimise --config placement_opt/config/use_case_1.yaml --workers 2 (budget 4200 = 70 x 60, into build/bench_use_case_1)." \
+    rosrun placement_opt placement_speed --runs 7 --use-case-1 "$root/build/bench_use_case_1"
+  ob_out=$root/build/optimiser_benchmark
+  rm -rf "$ob_out"
+  ob_cmd=(rosrun placement_opt optimiser_benchmark --budget 500 --seeds 1,2,3,4,5 --workers 2 --out "$ob_out")
+  [ -n "${BENCH_PYTHON:-}" ] && ob_cmd+=(--python "$BENCH_PYTHON")
+  echo "== optimiser benchmark, into $ob_out" >&2
+  "${ob_cmd[@]}" > "$ob_out.log"
+  {
+    echo "## Optimisers at equal budgets (placement_opt optimiser_benchmark)"
+    echo
+    echo "Goal: at 500 evaluations, the best optimiser's best objective at least as good as Optuna's TPE"
+    echo "sampler in the median over 5 seeds; the Intellwheels two-RPLidar layout scored as the baseline."
+    echo
+    echo "Command: \`${ob_cmd[*]}\`"
+    echo
+    sed 's/^# /### /' "$ob_out/optimiser_benchmark.md"
+    echo '```'
+    tail -1 "$ob_out.log"
+    echo '```'
+    echo
+  } >> "$tmp"
+  tail -1 "$ob_out.log"
 fi
 
 mv "$tmp" "$out"

@@ -56,6 +56,10 @@ install(TARGETS wheelchair_model wheelchair_ros_conversions write_urdf
   RUNTIME DESTINATION ${CATKIN_PACKAGE_BIN_DESTINATION})
 install(DIRECTORY include/${PROJECT_NAME}/ DESTINATION ${CATKIN_PACKAGE_INCLUDE_DESTINATION})
 
+# Drivers (issue #5), each in its own fragment: ROS-free libraries and their tests.
+include(${CMAKE_CURRENT_SOURCE_DIR}/cmake/rplidar.cmake OPTIONAL)
+include(${CMAKE_CURRENT_SOURCE_DIR}/cmake/can.cmake OPTIONAL)
+
 if(CATKIN_ENABLE_TESTING)
   find_package(PkgConfig REQUIRED)
   pkg_check_modules(URDFDOM REQUIRED urdfdom)

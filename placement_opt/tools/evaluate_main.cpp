@@ -2,6 +2,8 @@
 // (simulator + SLAM + metric in one process). The last stdout line is
 //   {"objective", "ci95", "rpe_trans", "rpe_rot_deg", "ate_rmse", "wall_s", ...}
 // Bad input: a message naming the file or option, exit 2.
+#include <time.h>
+
 #include <cstdlib>
 #include <iostream>
 #include <string>
@@ -85,7 +87,11 @@ int main(int argc, char** argv) {
     o.metric.global_every_s = 0.1;
     const auto mounts = wheelchair_hw::SensorConfig::load(sensors_file, o.model);
     const SimSlamObjective objective(o);
+    timespec cpu0{}, cpu1{};
+    clock_gettime(CLOCK_PROCESS_CPUTIME_ID, &cpu0);
     const Score s = objective.evaluateMounts(mounts);
+    clock_gettime(CLOCK_PROCESS_CPUTIME_ID, &cpu1);
+    const double cpu_s = (cpu1.tv_sec - cpu0.tv_sec) + 1e-9 * (cpu1.tv_nsec - cpu0.tv_nsec);
     std::cout << wheelchair_hw::JsonObject()
                      .add("objective", s.value)
                      .add("ci95", s.ci95)
@@ -93,6 +99,7 @@ int main(int argc, char** argv) {
                      .add("rpe_rot_deg", s.rpe_rot_deg)
                      .add("ate_rmse", s.ate_rmse)
                      .add("wall_s", s.wall_s, "%.4f")
+                     .add("cpu_s", cpu_s, "%.4f")
                      .add("ok", s.ok)
                      .add("reason", s.reason)
                      .add("repeats", s.repeats)
