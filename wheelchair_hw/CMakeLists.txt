@@ -7,7 +7,7 @@ add_compile_options(-Wall -Wextra)
 
 # The ROS messages are only for the conversions library (the ROS skin); the
 # core library wheelchair_model never sees them.
-set(ROS_COMPONENTS roscpp sensor_msgs nav_msgs geometry_msgs tf2_msgs)
+set(ROS_COMPONENTS roscpp sensor_msgs nav_msgs geometry_msgs tf2_msgs nodelet pluginlib tf2_ros std_msgs)
 find_package(catkin REQUIRED COMPONENTS ${ROS_COMPONENTS})
 find_package(yaml-cpp REQUIRED)
 find_package(PNG REQUIRED)
@@ -59,6 +59,9 @@ install(DIRECTORY include/${PROJECT_NAME}/ DESTINATION ${CATKIN_PACKAGE_INCLUDE_
 # Drivers (issue #5), each in its own fragment: ROS-free libraries and their tests.
 include(${CMAKE_CURRENT_SOURCE_DIR}/cmake/rplidar.cmake OPTIONAL)
 include(${CMAKE_CURRENT_SOURCE_DIR}/cmake/can.cmake OPTIONAL)
+include(${CMAKE_CURRENT_SOURCE_DIR}/cmake/lcm.cmake OPTIONAL)
+include(${CMAKE_CURRENT_SOURCE_DIR}/cmake/hw_nodelet.cmake OPTIONAL)
+include(${CMAKE_CURRENT_SOURCE_DIR}/cmake/emulators.cmake)
 
 if(CATKIN_ENABLE_TESTING)
   find_package(PkgConfig REQUIRED)

@@ -126,7 +126,15 @@ def ultra_distances(packet, next_packet):
     return out
 
 
-def capsule_points(packets, samples, distances):
+def sdk_ultra_offset(mm):
+    """Degrees to subtract from an ultra sample's angle (Slamtec SDK's model)."""
+    if mm * 4 < 200:
+        return 7.5
+    k2 = 98361 // int(mm * 4)
+    return math.degrees(8.0 * math.pi / 180.0 - (k2 * 64 + k2 ** 3 // 98304) / 65536.0)
+
+
+def capsule_points(packets, samples, distances, offset=lambda mm: 0.0):
     """[(ccw_deg, m)] of all capsules but the last (it needs the next start)."""
     points = []
     for i in range(len(packets) - 1):
@@ -134,7 +142,7 @@ def capsule_points(packets, samples, distances):
         diff = (capsule_start(packets[i + 1])[0] - start) % 360.0
         dists = distances(packets[i], packets[i + 1])
         for k in range(samples):
-            cw = (start + diff * k / samples) % 360.0
+            cw = (start + diff * k / samples - offset(dists[k])) % 360.0
             points.append(((360.0 - cw) % 360.0, dists[k] / 1000.0))
     return points
 
@@ -413,11 +421,20 @@ class TestExpressScan(EmulatorTest):
         port.write(request(0x82, bytes([3, 0, 0, 0, 0])))
         self.assertEqual(read_descriptor(port), (132, 1, 0x84))
         packets = self.read_capsules(port, 132, 40)
-        points = capsule_points(packets, 96, ultra_distances)
+        points = capsule_points(packets, 96, ultra_distances, sdk_ultra_offset)
         valid = [p for p in points if p[1] > 0]
         self.assertGreater(len(valid), 0.99 * len(points))
         for angle, r in valid:
             self.assertTrue(on_room_walls(angle, r, tol=0.05), (angle, r))
+
+    def test_ultra_without_offset(self):
+        _, port = self.connect('--model', 'A3', '--fast', '--no-ultra-offset')
+        port.write(request(0x82, bytes([2, 0, 0, 0, 0])))
+        self.assertEqual(read_descriptor(port), (132, 1, 0x84))
+        packets = self.read_capsules(port, 132, 20)
+        for angle, r in capsule_points(packets, 96, ultra_distances):
+            if r > 0:
+                self.assertTrue(on_room_walls(angle, r, tol=0.05), (angle, r))
 
     def test_capsules_follow_the_file(self):
         path, points = self.write_scan_file()

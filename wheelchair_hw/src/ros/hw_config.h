@@ -1,0 +1,91 @@
+#pragma once
+
+// The Hw nodelet's configuration, read from its private parameters in one
+// place (the nodelet itself only builds drivers from it and moves messages).
+//
+//   ~lidars            list of LiDAR names (default []); each publishes <name>/scan
+//                      in frame <name>_link
+//   ~sensors           sensor YAML (SensorConfig); a LiDAR's mount is the entry of
+//                      the same name. Default "": the mount from ~<name>/x ... below
+//   ~model             chair model YAML (default "": the default chair): wheel
+//                      geometry, velocity and acceleration limits, the footprint the
+//                      mounts are checked against
+//   ~odom_frame        default odom
+//   ~base_frame        default base_link
+//   ~publish_tf        odom -> base_link on tf (default true)
+//
+//   Per LiDAR, ~<name>/...
+//     backend          rplidar (default) | replay (when built)
+//     device           serial device (default /dev/ttyUSB0)
+//     model            A1 | A2M8 | A2M7 | A3 (default A2M8): picks the baud rate
+//     baud             0 (default): the model's
+//     scan_mode        auto (default) | standard | express | dense | ultra
+//     motor            dtr | pwm | none (default: dtr for A1, else pwm)
+//     motor_pwm        default 660
+//     angle_offset     rad, CCW: the device's 0 deg in the mount frame (default 0)
+//     x, y, z, yaw     mount in base_link (m, rad); override the ~sensors entry
+//     fov, beams       rad, count (default 2 pi, 360)
+//     min_range, max_range, rate_hz   (defaults 0.15 m, 12 m, 10 Hz)
+//
+//   The drive base, ~base/...
+//     backend          can (default) | none (no odometry, cmd_vel ignored)
+//     transport        slcan (default) | socketcan
+//     device, baud     SLCAN serial device (default /dev/ttyACM0) and speed (115200)
+//     bitrate          CAN bitrate for SLCAN (default 500000)
+//     interface        SocketCAN interface (default can0)
+//     signals          signal map YAML (required; the launch file passes
+//                      config/can_signals.yaml)
+//     ticks_per_rev    encoder counts per wheel turn (default 4096)
+//     wheel_separation, wheel_diameter                    (default: the model's)
+//     max_linear_velocity, max_angular_velocity,
+//     max_linear_acceleration, max_angular_acceleration  (default: the model's)
+//     watchdog_timeout no cmd_vel for this long: zero command (default 0.25 s)
+//     command_rate     wheel commands per second (default 50 Hz)
+//
+// The simulator is not a backend of this nodelet: wheelchair_sim/Sim publishes
+// the same topics and tf (launch/hw.launch backend:=sim starts it instead).
+
+#include <string>
+#include <vector>
+
+#include "hw_parameters.h"
+#include "wheelchair_hw/diff_drive_odometry.h"
+#include "wheelchair_hw/motor_commander.h"
+#include "wheelchair_hw/rplidar_driver.h"
+#include "wheelchair_hw/sensor_mount.h"
+#include "wheelchair_hw/slcan_transport.h"
+#include "wheelchair_hw/can_socket_transport.h"
+
+namespace wheelchair_hw {
+
+struct HwLidarConfig {
+  std::string name;
+  std::string backend = "rplidar";
+  SensorMount mount;
+  RplidarDriver::Options rplidar;  // backend rplidar (mount copied in)
+};
+
+struct HwBaseConfig {
+  std::string backend = "can";  // can | none
+  std::string transport = "slcan";
+  SlcanTransport::Options slcan;
+  SocketCanTransport::Options socketcan;
+  std::string signals;
+  DiffDriveOdometry::Options odometry;
+  MotorCommander::Options commander;
+  double command_rate_hz = 50.0;
+};
+
+struct HwConfig {
+  std::vector<HwLidarConfig> lidars;
+  HwBaseConfig base;
+  std::string odom_frame = "odom";
+  std::string base_frame = "base_link";
+  bool publish_tf = true;
+  std::vector<std::string> warnings;  // unknown parameters and the like
+
+  // Throws ConfigError naming the parameter (or file and key) on a bad value.
+  static HwConfig load(const HwParameters& params);
+};
+
+}  // namespace wheelchair_hw

@@ -1,0 +1,302 @@
+// Checks the Hw nodelet from outside (started by hw_nodelet.test on the RPLidar
+// and SLCAN emulators, with the Slam nodelet on its scans): LaserScans with the
+// right frame and beams, odometry that follows cmd_vel, the watchdog and the
+// e-stop zeroing the wheels, and SLAM's /map and map -> odom from those scans.
+// Every wait is in wall-clock seconds and generous: the machine may be loaded.
+#include <geometry_msgs/Twist.h>
+#include <gtest/gtest.h>
+#include <nav_msgs/OccupancyGrid.h>
+#include <nav_msgs/Odometry.h>
+#include <ros/ros.h>
+#include <sensor_msgs/LaserScan.h>
+#include <std_msgs/Bool.h>
+#include <tf2_ros/buffer.h>
+#include <tf2_ros/transform_listener.h>
+
+#include <cmath>
+#include <functional>
+#include <memory>
+#include <mutex>
+#include <string>
+#include <vector>
+
+namespace {
+
+constexpr double kFirstMessageS = 25.0;  // device open + first revolution on a loaded machine
+constexpr double kStoppedSpeed = 0.03;   // m/s: about one encoder tick per 10 ms frame
+
+double wallNow() { return ros::WallTime::now().toSec(); }
+
+// Polls `done` until it holds or `timeout_s` passes; true when it held.
+bool waitFor(const std::function<bool()>& done, double timeout_s) {
+  const double end = wallNow() + timeout_s;
+  while (wallNow() < end) {
+    if (done()) return true;
+    ros::WallDuration(0.01).sleep();
+  }
+  return done();
+}
+
+struct OdomSample {
+  double received = 0.0;  // wall s
+  double x = 0.0, y = 0.0;
+  double linear = 0.0, angular = 0.0;
+};
+
+// What the topics carry, kept by the spinner thread.
+class Topics {
+ public:
+  explicit Topics(ros::NodeHandle& nh, const std::string& scan_topic) {
+    scan_sub_ = nh.subscribe(scan_topic, 10, &Topics::onScan, this);
+    odom_sub_ = nh.subscribe("odom", 100, &Topics::onOdom, this);
+    map_sub_ = nh.subscribe("/map", 1, &Topics::onMap, this);
+  }
+
+  std::vector<sensor_msgs::LaserScan> scans() {
+    std::lock_guard<std::mutex> lock(mutex_);
+    return scans_;
+  }
+  std::vector<OdomSample> odom() {
+    std::lock_guard<std::mutex> lock(mutex_);
+    return odom_;
+  }
+  bool lastOdom(nav_msgs::Odometry& out) {
+    std::lock_guard<std::mutex> lock(mutex_);
+    if (!have_odom_) return false;
+    out = last_odom_;
+    return true;
+  }
+  bool map(nav_msgs::OccupancyGrid& out) {
+    std::lock_guard<std::mutex> lock(mutex_);
+    if (!have_map_) return false;
+    out = map_;
+    return true;
+  }
+
+ private:
+  void onScan(const sensor_msgs::LaserScan::ConstPtr& msg) {
+    std::lock_guard<std::mutex> lock(mutex_);
+    if (scans_.size() < 50) scans_.push_back(*msg);
+  }
+  void onOdom(const nav_msgs::Odometry::ConstPtr& msg) {
+    std::lock_guard<std::mutex> lock(mutex_);
+    last_odom_ = *msg;
+    have_odom_ = true;
+    odom_.push_back({wallNow(), msg->pose.pose.position.x, msg->pose.pose.position.y, msg->twist.twist.linear.x,
+                     msg->twist.twist.angular.z});
+  }
+  void onMap(const nav_msgs::OccupancyGrid::ConstPtr& msg) {
+    std::lock_guard<std::mutex> lock(mutex_);
+    map_ = *msg;
+    have_map_ = true;
+  }
+
+  std::mutex mutex_;
+  std::vector<sensor_msgs::LaserScan> scans_;
+  std::vector<OdomSample> odom_;
+  nav_msgs::Odometry last_odom_;
+  bool have_odom_ = false;
+  nav_msgs::OccupancyGrid map_;
+  bool have_map_ = false;
+  ros::Subscriber scan_sub_, odom_sub_, map_sub_;
+};
+
+class HwNodeletTest : public ::testing::Test {
+ protected:
+  static void SetUpTestSuite() {
+    nh_ = std::make_unique<ros::NodeHandle>();
+    ros::NodeHandle pnh("~");
+    scan_topic_ = pnh.param<std::string>("scan_topic", "laser/scan");
+    frame_ = pnh.param<std::string>("frame", "laser_link");
+    beams_ = pnh.param<int>("beams", 360);
+    topics_ = std::make_unique<Topics>(*nh_, scan_topic_);
+    cmd_vel_ = nh_->advertise<geometry_msgs::Twist>("cmd_vel", 10);
+    estop_ = nh_->advertise<std_msgs::Bool>("e_stop", 1, true);
+    tf_buffer_ = std::make_unique<tf2_ros::Buffer>();
+    tf_listener_ = std::make_unique<tf2_ros::TransformListener>(*tf_buffer_);
+    spinner_ = std::make_unique<ros::AsyncSpinner>(2);
+    spinner_->start();
+  }
+  static void TearDownTestSuite() {
+    spinner_->stop();
+    tf_listener_.reset();
+    tf_buffer_.reset();
+    topics_.reset();
+    cmd_vel_.shutdown();
+    estop_.shutdown();
+    nh_.reset();
+  }
+
+  // Publishes cmd_vel at 20 Hz for `seconds`; returns the wall time of the last one.
+  static double drive(double linear, double angular, double seconds) {
+    geometry_msgs::Twist t;
+    t.linear.x = linear;
+    t.angular.z = angular;
+    const double end = wallNow() + seconds;
+    double last = wallNow();
+    while (wallNow() < end) {
+      cmd_vel_.publish(t);
+      last = wallNow();
+      ros::WallDuration(0.05).sleep();
+    }
+    return last;
+  }
+  static bool waitForOdom() {
+    return waitFor([] { return !topics_->odom().empty(); }, kFirstMessageS);
+  }
+  // Waits until cmd_vel has a subscriber (the Hw nodelet's).
+  static bool waitForCmdVelSubscriber() {
+    return waitFor([] { return cmd_vel_.getNumSubscribers() > 0 && estop_.getNumSubscribers() > 0; },
+                   kFirstMessageS);
+  }
+
+  static std::unique_ptr<ros::NodeHandle> nh_;
+  static std::unique_ptr<Topics> topics_;
+  static ros::Publisher cmd_vel_, estop_;
+  static std::unique_ptr<tf2_ros::Buffer> tf_buffer_;
+  static std::unique_ptr<tf2_ros::TransformListener> tf_listener_;
+  static std::unique_ptr<ros::AsyncSpinner> spinner_;
+  static std::string scan_topic_, frame_;
+  static int beams_;
+};
+
+std::unique_ptr<ros::NodeHandle> HwNodeletTest::nh_;
+std::unique_ptr<Topics> HwNodeletTest::topics_;
+ros::Publisher HwNodeletTest::cmd_vel_, HwNodeletTest::estop_;
+std::unique_ptr<tf2_ros::Buffer> HwNodeletTest::tf_buffer_;
+std::unique_ptr<tf2_ros::TransformListener> HwNodeletTest::tf_listener_;
+std::unique_ptr<ros::AsyncSpinner> HwNodeletTest::spinner_;
+std::string HwNodeletTest::scan_topic_, HwNodeletTest::frame_;
+int HwNodeletTest::beams_ = 360;
+
+// Tests run in the order written (gtest's default), each building on the last.
+
+TEST_F(HwNodeletTest, LaserScansHaveTheMountFrameAndBeams) {
+  ASSERT_TRUE(waitFor([] { return topics_->scans().size() >= 3; }, kFirstMessageS))
+      << "fewer than 3 scans on " << scan_topic_;
+  for (const sensor_msgs::LaserScan& s : topics_->scans()) {
+    EXPECT_EQ(s.header.frame_id, frame_);
+    ASSERT_EQ(static_cast<int>(s.ranges.size()), beams_);
+    // A full circle, counter-clockwise (REP-103).
+    EXPECT_NEAR(s.angle_min, -M_PI, 1e-3);
+    EXPECT_NEAR(s.angle_increment, 2.0 * M_PI / beams_, 1e-6);
+    EXPECT_GT(s.range_max, s.range_min);
+    int finite = 0;
+    for (float r : s.ranges) {
+      if (std::isfinite(r)) {
+        ++finite;
+        EXPECT_GE(r, s.range_min);
+        EXPECT_LE(r, s.range_max);
+      } else {
+        EXPECT_TRUE(std::isinf(r) && r > 0) << "an empty beam must be +inf";
+      }
+    }
+    // The emulator's room (20 m x 8 m) is within range nearly all round.
+    EXPECT_GT(finite, beams_ / 2);
+  }
+  const auto scans = topics_->scans();
+  EXPECT_LT(scans.front().header.stamp, scans.back().header.stamp);
+}
+
+TEST_F(HwNodeletTest, OdometryArrivesInTheOdomFrame) {
+  ASSERT_TRUE(waitForOdom()) << "no odom";
+  nav_msgs::Odometry o;
+  ASSERT_TRUE(topics_->lastOdom(o));
+  EXPECT_EQ(o.header.frame_id, "odom");
+  EXPECT_EQ(o.child_frame_id, "base_link");
+  // Standing still before any command.
+  EXPECT_LT(std::fabs(o.twist.twist.linear.x), kStoppedSpeed);
+  // odom -> base_link -> the LiDAR's frame on tf.
+  EXPECT_TRUE(tf_buffer_->canTransform("odom", frame_, ros::Time(0), ros::Duration(5.0)))
+      << "no tf odom -> " << frame_;
+}
+
+TEST_F(HwNodeletTest, CmdVelMovesTheWheelsAndTheWatchdogStopsThem) {
+  ASSERT_TRUE(waitForOdom());
+  ASSERT_TRUE(waitForCmdVelSubscriber()) << "nobody subscribes cmd_vel / e_stop";
+  std_msgs::Bool release;
+  release.data = false;
+  estop_.publish(release);
+  nav_msgs::Odometry before;
+  ASSERT_TRUE(topics_->lastOdom(before));
+
+  const double last_command = drive(0.2, 0.0, 2.5);
+  nav_msgs::Odometry moving;
+  ASSERT_TRUE(topics_->lastOdom(moving));
+  const double dx = moving.pose.pose.position.x - before.pose.pose.position.x;
+  EXPECT_GT(dx, 0.15) << "0.2 m/s for 2.5 s (with the 0.5 m/s^2 ramp) should drive ~0.45 m forward";
+  EXPECT_GT(moving.twist.twist.linear.x, 0.1);
+  EXPECT_LT(moving.twist.twist.linear.x, 0.3);
+
+  // No more cmd_vel: the 0.25 s watchdog zeroes the command, the emulated
+  // wheels (50 ms lag) stop, and odometry says so.
+  double stopped_at = -1.0;
+  ASSERT_TRUE(waitFor(
+      [&] {
+        for (const OdomSample& s : topics_->odom()) {
+          if (s.received > last_command && std::fabs(s.linear) < kStoppedSpeed) {
+            stopped_at = s.received;
+            return true;
+          }
+        }
+        return false;
+      },
+      5.0))
+      << "odometry still moving 5 s after the last cmd_vel";
+  const double delay = stopped_at - last_command;
+  std::printf("[hw_nodelet] stopped %.3f s after the last cmd_vel\n", delay);
+  EXPECT_GT(delay, 0.15) << "stopped before the watchdog could have fired";
+  EXPECT_LT(delay, 1.0) << "the watchdog (0.25 s) + wheel lag should stop the chair within ~0.5 s";
+  // And it stays stopped.
+  ros::WallDuration(0.5).sleep();
+  for (const OdomSample& s : topics_->odom()) {
+    if (s.received > stopped_at + 0.1) {
+      EXPECT_LT(std::fabs(s.linear), kStoppedSpeed);
+    }
+  }
+}
+
+TEST_F(HwNodeletTest, EstopLatchesZeroUntilReleased) {
+  ASSERT_TRUE(waitForCmdVelSubscriber());
+  std_msgs::Bool msg;
+  msg.data = true;
+  estop_.publish(msg);
+  ros::WallDuration(0.3).sleep();
+  const double start = wallNow();
+  drive(0.2, 0.0, 1.5);
+  double fastest = 0.0;
+  for (const OdomSample& s : topics_->odom()) {
+    if (s.received > start) fastest = std::max(fastest, std::fabs(s.linear));
+  }
+  EXPECT_LT(fastest, kStoppedSpeed) << "moved while the e-stop was on";
+
+  msg.data = false;
+  estop_.publish(msg);
+  ros::WallDuration(0.3).sleep();
+  drive(0.2, 0.0, 1.5);
+  nav_msgs::Odometry o;
+  ASSERT_TRUE(topics_->lastOdom(o));
+  EXPECT_GT(o.twist.twist.linear.x, 0.1) << "not moving again after the e-stop was released";
+}
+
+TEST_F(HwNodeletTest, SlamBuildsAMapFromTheScans) {
+  nav_msgs::OccupancyGrid map;
+  ASSERT_TRUE(waitFor([&] { return topics_->map(map); }, 30.0)) << "no /map from the Slam nodelet";
+  EXPECT_EQ(map.header.frame_id, "map");
+  EXPECT_GT(map.info.width, 0u);
+  EXPECT_GT(map.info.height, 0u);
+  int known = 0;
+  for (int8_t c : map.data) known += c >= 0;
+  EXPECT_GT(known, 100) << "the map has (almost) no known cells";
+  EXPECT_TRUE(tf_buffer_->canTransform("map", "odom", ros::Time(0), ros::Duration(10.0))) << "no tf map -> odom";
+  EXPECT_TRUE(tf_buffer_->canTransform("map", frame_, ros::Time(0), ros::Duration(5.0)))
+      << "no tf chain map -> odom -> base_link -> " << frame_;
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  ::testing::InitGoogleTest(&argc, argv);
+  ros::init(argc, argv, "test_hw_nodelet");
+  return RUN_ALL_TESTS();
+}
