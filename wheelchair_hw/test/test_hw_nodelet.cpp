@@ -8,6 +8,7 @@
 #include <nav_msgs/OccupancyGrid.h>
 #include <nav_msgs/Odometry.h>
 #include <ros/ros.h>
+#include <rosgraph_msgs/Log.h>
 #include <sensor_msgs/LaserScan.h>
 #include <std_msgs/Bool.h>
 #include <tf2_ros/buffer.h>
@@ -37,11 +38,45 @@ bool waitFor(const std::function<bool()>& done, double timeout_s) {
   return done();
 }
 
+struct OdomSample;
+double forwardSpeed(const std::vector<OdomSample>& odom, double from, double to);
+double travel(const std::vector<OdomSample>& odom, double from, double to);
+
 struct OdomSample {
   double received = 0.0;  // wall s
+  double stamp = 0.0;     // header
   double x = 0.0, y = 0.0;
   double linear = 0.0, angular = 0.0;
 };
+
+// Odometry speeds are judged from the pose over a window, not from single
+// twists: the base stamps encoder readings when it reads them, so on a loaded
+// machine a burst of queued frames shows as a spike in one twist.
+
+// Mean forward speed (m/s, by the stamps) of the samples received in [from, to] (wall s).
+double forwardSpeed(const std::vector<OdomSample>& odom, double from, double to) {
+  const OdomSample* first = nullptr;
+  const OdomSample* last = nullptr;
+  for (const OdomSample& s : odom) {
+    if (s.received < from || s.received > to) continue;
+    if (!first) first = &s;
+    last = &s;
+  }
+  if (!first || last->stamp <= first->stamp) return 0.0;
+  return (last->x - first->x) / (last->stamp - first->stamp);
+}
+
+// Largest distance (m) from the first sample received in [from, to] to any other.
+double travel(const std::vector<OdomSample>& odom, double from, double to) {
+  const OdomSample* first = nullptr;
+  double d = 0.0;
+  for (const OdomSample& s : odom) {
+    if (s.received < from || s.received > to) continue;
+    if (!first) first = &s;
+    d = std::max(d, std::hypot(s.x - first->x, s.y - first->y));
+  }
+  return d;
+}
 
 // What the topics carry, kept by the spinner thread.
 class Topics {
@@ -50,6 +85,13 @@ class Topics {
     scan_sub_ = nh.subscribe(scan_topic, 10, &Topics::onScan, this);
     odom_sub_ = nh.subscribe("odom", 100, &Topics::onOdom, this);
     map_sub_ = nh.subscribe("/map", 1, &Topics::onMap, this);
+    log_sub_ = nh.subscribe("/rosout", 100, &Topics::onLog, this);
+  }
+
+  // ERROR (or FATAL) log lines seen so far.
+  std::vector<std::string> errors() {
+    std::lock_guard<std::mutex> lock(mutex_);
+    return errors_;
   }
 
   std::vector<sensor_msgs::LaserScan> scans() {
@@ -82,8 +124,13 @@ class Topics {
     std::lock_guard<std::mutex> lock(mutex_);
     last_odom_ = *msg;
     have_odom_ = true;
-    odom_.push_back({wallNow(), msg->pose.pose.position.x, msg->pose.pose.position.y, msg->twist.twist.linear.x,
+    odom_.push_back({wallNow(), msg->header.stamp.toSec(), msg->pose.pose.position.x, msg->pose.pose.position.y, msg->twist.twist.linear.x,
                      msg->twist.twist.angular.z});
+  }
+  void onLog(const rosgraph_msgs::Log::ConstPtr& msg) {
+    if (msg->level < rosgraph_msgs::Log::ERROR) return;
+    std::lock_guard<std::mutex> lock(mutex_);
+    errors_.push_back(msg->name + ": " + msg->msg);
   }
   void onMap(const nav_msgs::OccupancyGrid::ConstPtr& msg) {
     std::lock_guard<std::mutex> lock(mutex_);
@@ -98,7 +145,8 @@ class Topics {
   bool have_odom_ = false;
   nav_msgs::OccupancyGrid map_;
   bool have_map_ = false;
-  ros::Subscriber scan_sub_, odom_sub_, map_sub_;
+  std::vector<std::string> errors_;
+  ros::Subscriber scan_sub_, odom_sub_, map_sub_, log_sub_;
 };
 
 class HwNodeletTest : public ::testing::Test {
@@ -109,6 +157,7 @@ class HwNodeletTest : public ::testing::Test {
     scan_topic_ = pnh.param<std::string>("scan_topic", "laser/scan");
     frame_ = pnh.param<std::string>("frame", "laser_link");
     beams_ = pnh.param<int>("beams", 360);
+    bad_parameter_ = pnh.param<std::string>("bad_parameter", "");
     topics_ = std::make_unique<Topics>(*nh_, scan_topic_);
     cmd_vel_ = nh_->advertise<geometry_msgs::Twist>("cmd_vel", 10);
     estop_ = nh_->advertise<std_msgs::Bool>("e_stop", 1, true);
@@ -156,7 +205,7 @@ class HwNodeletTest : public ::testing::Test {
   static std::unique_ptr<tf2_ros::Buffer> tf_buffer_;
   static std::unique_ptr<tf2_ros::TransformListener> tf_listener_;
   static std::unique_ptr<ros::AsyncSpinner> spinner_;
-  static std::string scan_topic_, frame_;
+  static std::string scan_topic_, frame_, bad_parameter_;
   static int beams_;
 };
 
@@ -166,7 +215,7 @@ ros::Publisher HwNodeletTest::cmd_vel_, HwNodeletTest::estop_;
 std::unique_ptr<tf2_ros::Buffer> HwNodeletTest::tf_buffer_;
 std::unique_ptr<tf2_ros::TransformListener> HwNodeletTest::tf_listener_;
 std::unique_ptr<ros::AsyncSpinner> HwNodeletTest::spinner_;
-std::string HwNodeletTest::scan_topic_, HwNodeletTest::frame_;
+std::string HwNodeletTest::scan_topic_, HwNodeletTest::frame_, HwNodeletTest::bad_parameter_;
 int HwNodeletTest::beams_ = 360;
 
 // Tests run in the order written (gtest's default), each building on the last.
@@ -225,16 +274,23 @@ TEST_F(HwNodeletTest, CmdVelMovesTheWheelsAndTheWatchdogStopsThem) {
   ASSERT_TRUE(topics_->lastOdom(moving));
   const double dx = moving.pose.pose.position.x - before.pose.pose.position.x;
   EXPECT_GT(dx, 0.15) << "0.2 m/s for 2.5 s (with the 0.5 m/s^2 ramp) should drive ~0.45 m forward";
-  EXPECT_GT(moving.twist.twist.linear.x, 0.1);
-  EXPECT_LT(moving.twist.twist.linear.x, 0.3);
+  const double speed = forwardSpeed(topics_->odom(), last_command - 1.0, last_command);
+  EXPECT_GT(speed, 0.12) << "mean speed over the last second of cmd_vel";
+  EXPECT_LT(speed, 0.28);
 
   // No more cmd_vel: the 0.25 s watchdog zeroes the command, the emulated
-  // wheels (50 ms lag) stop, and odometry says so.
+  // wheels (50 ms lag) stop, and odometry says so: the first sample from which
+  // the chair moves less than 5 mm in the next 0.3 s.
+  constexpr double kHold = 0.3;
   double stopped_at = -1.0;
   ASSERT_TRUE(waitFor(
       [&] {
-        for (const OdomSample& s : topics_->odom()) {
-          if (s.received > last_command && std::fabs(s.linear) < kStoppedSpeed) {
+        const std::vector<OdomSample> odom = topics_->odom();
+        if (odom.empty()) return false;
+        for (const OdomSample& s : odom) {
+          if (s.received <= last_command) continue;
+          if (odom.back().received < s.received + kHold) return false;  // not enough seen yet
+          if (travel(odom, s.received, s.received + kHold) < 0.005) {
             stopped_at = s.received;
             return true;
           }
@@ -244,14 +300,17 @@ TEST_F(HwNodeletTest, CmdVelMovesTheWheelsAndTheWatchdogStopsThem) {
       5.0))
       << "odometry still moving 5 s after the last cmd_vel";
   const double delay = stopped_at - last_command;
-  std::printf("[hw_nodelet] stopped %.3f s after the last cmd_vel\n", delay);
+  ROS_INFO("stopped %.3f s after the last cmd_vel", delay);
+  RecordProperty("watchdog_stop_ms", static_cast<int>(std::lround(delay * 1000.0)));
   EXPECT_GT(delay, 0.15) << "stopped before the watchdog could have fired";
   EXPECT_LT(delay, 1.0) << "the watchdog (0.25 s) + wheel lag should stop the chair within ~0.5 s";
-  // And it stays stopped.
-  ros::WallDuration(0.5).sleep();
-  for (const OdomSample& s : topics_->odom()) {
-    if (s.received > stopped_at + 0.1) {
-      EXPECT_LT(std::fabs(s.linear), kStoppedSpeed);
+  // And it stays stopped: no travel, and the twist says zero once the wheels are still.
+  ros::WallDuration(1.0).sleep();
+  const std::vector<OdomSample> odom = topics_->odom();
+  EXPECT_LT(travel(odom, stopped_at, wallNow()), 0.01);
+  for (const OdomSample& s : odom) {
+    if (s.received > stopped_at + 0.5) {
+      EXPECT_LT(std::fabs(s.linear), kStoppedSpeed) << "twist not zero " << s.received - stopped_at << " s after stopping";
     }
   }
 }
@@ -263,20 +322,14 @@ TEST_F(HwNodeletTest, EstopLatchesZeroUntilReleased) {
   estop_.publish(msg);
   ros::WallDuration(0.3).sleep();
   const double start = wallNow();
-  drive(0.2, 0.0, 1.5);
-  double fastest = 0.0;
-  for (const OdomSample& s : topics_->odom()) {
-    if (s.received > start) fastest = std::max(fastest, std::fabs(s.linear));
-  }
-  EXPECT_LT(fastest, kStoppedSpeed) << "moved while the e-stop was on";
+  const double end = drive(0.2, 0.0, 1.5);
+  EXPECT_LT(travel(topics_->odom(), start, end + 0.2), 0.01) << "moved while the e-stop was on";
 
   msg.data = false;
   estop_.publish(msg);
   ros::WallDuration(0.3).sleep();
-  drive(0.2, 0.0, 1.5);
-  nav_msgs::Odometry o;
-  ASSERT_TRUE(topics_->lastOdom(o));
-  EXPECT_GT(o.twist.twist.linear.x, 0.1) << "not moving again after the e-stop was released";
+  const double last = drive(0.2, 0.0, 2.0);
+  EXPECT_GT(forwardSpeed(topics_->odom(), last - 0.8, last), 0.1) << "not moving again after the e-stop was released";
 }
 
 TEST_F(HwNodeletTest, SlamBuildsAMapFromTheScans) {
@@ -291,6 +344,24 @@ TEST_F(HwNodeletTest, SlamBuildsAMapFromTheScans) {
   EXPECT_TRUE(tf_buffer_->canTransform("map", "odom", ros::Time(0), ros::Duration(10.0))) << "no tf map -> odom";
   EXPECT_TRUE(tf_buffer_->canTransform("map", frame_, ros::Time(0), ros::Duration(5.0)))
       << "no tf chain map -> odom -> base_link -> " << frame_;
+}
+
+TEST_F(HwNodeletTest, BadParameterIsReportedByNameAndTheManagerKeepsRunning) {
+  if (bad_parameter_.empty()) GTEST_SKIP() << "no ~bad_parameter given";
+  const bool reported = waitFor(
+      [] {
+        for (const std::string& e : topics_->errors()) {
+          if (e.find(bad_parameter_) != std::string::npos) return true;
+        }
+        return false;
+      },
+      20.0);
+  std::string seen;
+  for (const std::string& e : topics_->errors()) seen += "\n  " + e;
+  EXPECT_TRUE(reported) << "no ERROR naming " << bad_parameter_ << "; errors seen:" << seen;
+  // The first Hw nodelet still publishes.
+  const std::size_t before = topics_->odom().size();
+  EXPECT_TRUE(waitFor([&] { return topics_->odom().size() > before + 10; }, 5.0)) << "odom stopped";
 }
 
 }  // namespace

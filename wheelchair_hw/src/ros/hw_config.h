@@ -15,7 +15,7 @@
 //   ~publish_tf        odom -> base_link on tf (default true)
 //
 //   Per LiDAR, ~<name>/...
-//     backend          rplidar (default) | replay (when built)
+//     backend          rplidar (default); replay: reported as not supported yet
 //     device           serial device (default /dev/ttyUSB0)
 //     model            A1 | A2M8 | A2M7 | A3 (default A2M8): picks the baud rate
 //     baud             0 (default): the model's

@@ -156,10 +156,11 @@ void HwNodelet::makeLidar(Lidar& lidar) {
     lidar.driver = std::move(driver);
     return;
   }
-  // ReplayLidarDriver (an LCM log through the same decoder) is not part of this
-  // build yet; say so rather than start a LiDAR that never publishes.
+  // ReplayLidarDriver (wheelchair_lcm) exists but is not wired in here yet: it
+  // hands out the log's stamps, which must first be mapped onto ROS time for
+  // tf and SLAM. Say so rather than start a LiDAR that never publishes.
   throw ConfigError("ROS parameters of " + getPrivateNodeHandle().getNamespace(), "~" + c.name + "/backend",
-                    "unknown backend '" + c.backend + "' (the replay backend is not built; known: rplidar)");
+                    "backend '" + c.backend + "' is not supported by the Hw nodelet yet (known: rplidar)");
 }
 
 void HwNodelet::makeBase() {
