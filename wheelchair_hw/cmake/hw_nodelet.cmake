@@ -1,13 +1,13 @@
 # The Hw nodelet (issue #5): the ROS skin over the LiDAR and CAN drivers
 # (nodelet_plugins.xml, exported in package.xml), its launch file and rostest.
 # Needs the driver fragments (rplidar.cmake, can.cmake).
-if(TARGET wheelchair_rplidar AND TARGET wheelchair_can)
+if(TARGET wheelchair_rplidar AND TARGET wheelchair_can AND TARGET wheelchair_lcm)
   add_library(wheelchair_hw_nodelet
     src/ros/hw_nodelet.cpp
     src/ros/hw_config.cpp
     src/ros/hw_parameters.cpp)
   target_include_directories(wheelchair_hw_nodelet PRIVATE ${catkin_INCLUDE_DIRS})
-  target_link_libraries(wheelchair_hw_nodelet wheelchair_rplidar wheelchair_can wheelchair_ros_conversions
+  target_link_libraries(wheelchair_hw_nodelet wheelchair_rplidar wheelchair_can wheelchair_lcm wheelchair_ros_conversions
     ${catkin_LIBRARIES})
   add_dependencies(wheelchair_hw_nodelet ${catkin_EXPORTED_TARGETS})
 
@@ -24,7 +24,7 @@ if(TARGET wheelchair_rplidar AND TARGET wheelchair_can)
     add_rostest_gtest(test_hw_nodelet test/hw_nodelet.test test/test_hw_nodelet.cpp)
     add_dependencies(test_hw_nodelet wheelchair_hw_nodelet)
     target_include_directories(test_hw_nodelet PRIVATE ${catkin_INCLUDE_DIRS})
-    target_link_libraries(test_hw_nodelet ${catkin_LIBRARIES})
+    target_link_libraries(test_hw_nodelet wheelchair_lcm ${catkin_LIBRARIES})
   endif()
 else()
   message(WARNING "wheelchair_hw: the Hw nodelet needs the RPLidar and CAN drivers; not built")

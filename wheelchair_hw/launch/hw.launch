@@ -28,6 +28,7 @@
   <arg name="signals" default="$(find wheelchair_hw)/config/can_signals.yaml"/>
   <arg name="ticks_per_rev" default="4096"/>
   <arg name="watchdog_timeout" default="0.25"/>
+  <arg name="lcm_url" default="udpm://239.255.76.67:7667?ttl=0"/>  <!-- raw traffic on LCM; "" turns it off -->
 
   <!-- sim: passed to wheelchair_sim/launch/sim.launch. -->
   <arg name="world" default="small_room"/>
@@ -42,6 +43,7 @@
       <param name="sensors" value="$(arg sensors)"/>
       <param name="model" value="$(arg model)"/>
       <param name="base/signals" value="$(arg signals)"/>
+      <param name="lcm_url" value="$(arg lcm_url)"/>
       <rosparam if="$(eval config == '')" param="lidars" subst_value="true">[$(arg lidar)]</rosparam>
       <param if="$(eval config == '')" name="$(arg lidar)/backend" value="rplidar"/>
       <param if="$(eval config == '')" name="$(arg lidar)/device" value="$(arg lidar_device)"/>

@@ -14,7 +14,12 @@
 #include <tf2_ros/buffer.h>
 #include <tf2_ros/transform_listener.h>
 
+#include "wheelchair_hw/lcm_log_reader.h"
+#include "wheelchair_hw/lcm_messages.h"
+#include "wheelchair_hw/rplidar_decoder.h"
+
 #include <cmath>
+#include <map>
 #include <functional>
 #include <memory>
 #include <mutex>
@@ -158,6 +163,7 @@ class HwNodeletTest : public ::testing::Test {
     frame_ = pnh.param<std::string>("frame", "laser_link");
     beams_ = pnh.param<int>("beams", 360);
     bad_parameter_ = pnh.param<std::string>("bad_parameter", "");
+    lcm_log_ = pnh.param<std::string>("lcm_log", "");
     topics_ = std::make_unique<Topics>(*nh_, scan_topic_);
     cmd_vel_ = nh_->advertise<geometry_msgs::Twist>("cmd_vel", 10);
     estop_ = nh_->advertise<std_msgs::Bool>("e_stop", 1, true);
@@ -205,7 +211,7 @@ class HwNodeletTest : public ::testing::Test {
   static std::unique_ptr<tf2_ros::Buffer> tf_buffer_;
   static std::unique_ptr<tf2_ros::TransformListener> tf_listener_;
   static std::unique_ptr<ros::AsyncSpinner> spinner_;
-  static std::string scan_topic_, frame_, bad_parameter_;
+  static std::string scan_topic_, frame_, bad_parameter_, lcm_log_;
   static int beams_;
 };
 
@@ -215,7 +221,8 @@ ros::Publisher HwNodeletTest::cmd_vel_, HwNodeletTest::estop_;
 std::unique_ptr<tf2_ros::Buffer> HwNodeletTest::tf_buffer_;
 std::unique_ptr<tf2_ros::TransformListener> HwNodeletTest::tf_listener_;
 std::unique_ptr<ros::AsyncSpinner> HwNodeletTest::spinner_;
-std::string HwNodeletTest::scan_topic_, HwNodeletTest::frame_, HwNodeletTest::bad_parameter_;
+std::string HwNodeletTest::scan_topic_, HwNodeletTest::frame_, HwNodeletTest::bad_parameter_,
+    HwNodeletTest::lcm_log_;
 int HwNodeletTest::beams_ = 360;
 
 // Tests run in the order written (gtest's default), each building on the last.
@@ -370,4 +377,42 @@ int main(int argc, char** argv) {
   ::testing::InitGoogleTest(&argc, argv);
   ros::init(argc, argv, "test_hw_nodelet");
   return RUN_ALL_TESTS();
+}
+
+// The raw traffic went to the LCM log (the file provider stands in for
+// lcm-logger): the LiDAR's serial bytes decode to revolutions again, and the
+// CAN frames and motor commands are there.
+TEST_F(HwNodeletTest, RawTrafficIsRecordedOnLcm) {
+  ASSERT_FALSE(lcm_log_.empty());
+  std::map<std::string, int> events;
+  std::vector<uint8_t> lidar_rx;
+  try {
+    wheelchair_hw::LcmLogReader reader(lcm_log_);
+    wheelchair_hw::LcmLogEvent e;
+    while (reader.next(e)) {
+      ++events[e.channel];
+      if (e.channel != "HW_SERIAL_laser") continue;
+      const wheelchair_hw::LcmSerialChunk chunk = wheelchair_hw::decodeLcmSerialChunk(e.data.data(), e.data.size());
+      if (chunk.direction == wheelchair_hw::LcmDirection::kRx) {
+        lidar_rx.insert(lidar_rx.end(), chunk.bytes.begin(), chunk.bytes.end());
+      }
+    }
+  } catch (const std::exception& e) {
+    // The log is still being written: its last event may be cut short.
+    ASSERT_NE(std::string(e.what()).find("truncated"), std::string::npos) << e.what();
+  }
+  EXPECT_GT(events["HW_SERIAL_laser"], 10);
+  EXPECT_GT(events["HW_CAN_base"], 10);
+  EXPECT_GT(events["HW_MOTOR_CMD"], 10);
+  // The emulator's A2M8 streams express capsules in auto mode; let the decoder find the descriptor.
+  int revolutions = 0;
+  for (const auto format : {wheelchair_hw::RplidarFormat::kStandard, wheelchair_hw::RplidarFormat::kExpress,
+                            wheelchair_hw::RplidarFormat::kDense, wheelchair_hw::RplidarFormat::kUltra}) {
+    wheelchair_hw::RplidarDecoder decoder;
+    decoder.reset(format);
+    std::vector<wheelchair_hw::RplidarRevolution> out;
+    decoder.feed(lidar_rx.data(), lidar_rx.size(), 0.0, out);
+    revolutions = std::max(revolutions, static_cast<int>(out.size()));
+  }
+  EXPECT_GT(revolutions, 5);
 }

@@ -9,6 +9,7 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <atomic>
 #include <chrono>
 #include <cstring>
@@ -427,4 +428,31 @@ TEST(RplidarDriver, ReconnectsAfterUnplug) {
   expectRoom(scan);
   std::printf("scanning resumed %.3f s after the replug\n", resumed);
   d.stop();
+}
+
+TEST(RplidarDriver, TrafficTapSeesEveryByteSoTheScanCanBeReplayed) {
+  FakeRplidar fake({});
+  RplidarDriver::Options o = driverOptions(fake.path());
+  o.scan_mode = "standard";
+  std::mutex mutex;
+  std::vector<uint8_t> received, sent;
+  o.traffic = [&](bool transmit, const uint8_t* data, size_t size, double) {
+    std::lock_guard<std::mutex> lock(mutex);
+    (transmit ? sent : received).insert((transmit ? sent : received).end(), data, data + size);
+  };
+  RplidarDriver d(o);
+  ASSERT_TRUE(d.open()) << d.lastError();
+  ASSERT_TRUE(d.start()) << d.lastError();
+  Scan scan;
+  for (int i = 0; i < 3; ++i) ASSERT_TRUE(d.nextRevolution(scan, 2.0)) << d.lastError();
+  d.stop();
+  std::lock_guard<std::mutex> lock(mutex);
+  // The scan request went out, and the bytes that came in decode to revolutions again.
+  const std::vector<uint8_t> request = RplidarProtocol::scan();
+  EXPECT_NE(std::search(sent.begin(), sent.end(), request.begin(), request.end()), sent.end());
+  RplidarDecoder decoder;
+  decoder.reset(RplidarFormat::kStandard);
+  std::vector<RplidarRevolution> revolutions;
+  decoder.feed(received.data(), received.size(), 0.0, revolutions);
+  EXPECT_GE(revolutions.size(), 2u);
 }

@@ -43,6 +43,9 @@ class RplidarDriver : public LidarDriver {
     double motor_spinup_s = 0.0;   // after starting the motor
     size_t queue_size = 8;         // revolutions kept; the oldest goes first
     std::function<double()> clock;  // stamps (s); default: the system clock
+    // Sees every byte chunk read from (transmit false) or written to the
+    // device, with its stamp: what LcmTraffic records for replay.
+    std::function<void(bool transmit, const uint8_t* data, size_t size, double stamp)> traffic;
   };
 
   struct Counters {
@@ -92,6 +95,9 @@ class RplidarDriver : public LidarDriver {
   bool openPort();
   // Sends `request` and waits for an answer of `type`; its payload in `payload`.
   bool command(const std::vector<uint8_t>& request, uint8_t type, std::vector<uint8_t>& payload);
+  // The port's writeAll and read, shown to options_.traffic.
+  bool send(const std::vector<uint8_t>& bytes);
+  long receive(uint8_t* buf, size_t size, double timeout_s);
   void stopScan();
   bool checkHealth();
   bool queryModes(int& typical);

@@ -144,7 +144,7 @@ HwBaseConfig loadBase(const HwParameters& p, const WheelchairModel& model, HwCon
 HwConfig HwConfig::load(const HwParameters& p) {
   HwConfig c;
   const std::vector<std::string> names = p.names("lidars", {});
-  std::set<std::string> known{"lidars", "sensors", "model", "odom_frame", "base_frame", "publish_tf", "base"};
+  std::set<std::string> known{"lidars", "sensors", "model", "odom_frame", "base_frame", "publish_tf", "lcm_url", "base"};
   known.insert(names.begin(), names.end());  // their groups are checked per LiDAR
   for (const std::string& u : p.unknown("", known)) c.warnings.push_back("unknown parameter " + u + " (ignored)");
 
@@ -153,6 +153,7 @@ HwConfig HwConfig::load(const HwParameters& p) {
   c.base_frame = p.text("base_frame", c.base_frame);
   if (c.base_frame.empty()) p.fail("base_frame", "must not be empty");
   c.publish_tf = p.boolean("publish_tf", c.publish_tf);
+  c.lcm_url = p.text("lcm_url", c.lcm_url);
 
   const std::string model_file = p.text("model", "");
   const WheelchairModel model = model_file.empty() ? WheelchairModel() : WheelchairModel::load(model_file);

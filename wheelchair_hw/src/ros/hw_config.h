@@ -13,6 +13,9 @@
 //   ~odom_frame        default odom
 //   ~base_frame        default base_link
 //   ~publish_tf        odom -> base_link on tf (default true)
+//   ~lcm_url           LCM provider for the raw traffic (serial chunks, CAN frames,
+//                      motor commands; wheelchair_hw::LcmTraffic), default
+//                      udpm://239.255.76.67:7667?ttl=0 (local only); "" turns it off
 //
 //   Per LiDAR, ~<name>/...
 //     backend          rplidar (default); replay: reported as not supported yet
@@ -82,6 +85,7 @@ struct HwConfig {
   std::string odom_frame = "odom";
   std::string base_frame = "base_link";
   bool publish_tf = true;
+  std::string lcm_url = "udpm://239.255.76.67:7667?ttl=0";
   std::vector<std::string> warnings;  // unknown parameters and the like
 
   // Throws ConfigError naming the parameter (or file and key) on a bad value.

@@ -38,6 +38,8 @@
 #include "hw_config.h"
 #include "hw_parameters.h"
 #include "wheelchair_hw/can_base_driver.h"
+#include "wheelchair_hw/lcm_can_transport.h"
+#include "wheelchair_hw/lcm_traffic.h"
 #include "wheelchair_hw/config_error.h"
 #include "wheelchair_hw/ros_conversions.h"
 #include "wheelchair_hw/signal_map.h"
@@ -81,6 +83,7 @@ class HwNodelet : public nodelet::Nodelet {
   HwConfig config_;
   std::vector<std::unique_ptr<Lidar>> lidars_;
 
+  std::unique_ptr<LcmTraffic> traffic_;  // the raw traffic on LCM, for lcm-logger and replay
   std::unique_ptr<CanBaseDriver> base_;
   std::unique_ptr<DiffDriveOdometry> odometry_;
   std::unique_ptr<MotorCommander> commander_;
@@ -102,6 +105,10 @@ void HwNodelet::onInit() {
   ros::NodeHandle& pnh = getPrivateNodeHandle();
   try {
     config_ = HwConfig::load(HwParameters(pnh));
+    LcmTraffic::Options lcm;
+    lcm.provider_url = config_.lcm_url;
+    traffic_ = std::make_unique<LcmTraffic>(lcm);
+    if (!config_.lcm_url.empty() && !traffic_->ok()) NODELET_WARN("Hw: no LCM traffic: %s", traffic_->error().c_str());
     for (const HwLidarConfig& c : config_.lidars) {
       auto lidar = std::make_unique<Lidar>();
       lidar->config = c;
@@ -150,6 +157,11 @@ void HwNodelet::makeLidar(Lidar& lidar) {
   if (c.backend == "rplidar") {
     RplidarDriver::Options o = c.rplidar;
     o.clock = rosNow;
+    LcmTraffic* traffic = traffic_.get();
+    const std::string name = c.name;
+    o.traffic = [traffic, name](bool transmit, const uint8_t* data, size_t size, double stamp) {
+      traffic->publishSerial(name, stamp, transmit ? LcmDirection::kTx : LcmDirection::kRx, data, size);
+    };
     auto driver = std::make_unique<RplidarDriver>(o);
     RplidarDriver* raw = driver.get();
     lidar.last_error = [raw] { return raw->lastError(); };
@@ -172,6 +184,7 @@ void HwNodelet::makeBase() {
   } else {
     transport = std::make_unique<SocketCanTransport>(c.socketcan);
   }
+  transport = std::make_unique<LcmCanTransport>(std::move(transport), *traffic_, "base", rosNow);
   CanBaseDriver::Options o;
   o.clock = rosNow;
   base_ = std::make_unique<CanBaseDriver>(std::move(transport), std::move(map), o);
@@ -258,7 +271,9 @@ void HwNodelet::baseLoop() {
     }
     const double now = steadySeconds();
     if (now >= next_command) {
-      if (!base_->write(commander_->update())) {
+      const WheelCommand command = commander_->update();
+      traffic_->publishMotorCommand(rosNow(), command);
+      if (!base_->write(command)) {
         NODELET_WARN_THROTTLE(5.0, "Hw: base: wheel command not sent (bus %s)",
                               base_->transport().isOpen() ? "busy or off" : "closed");
       }

@@ -114,9 +114,20 @@ bool RplidarDriver::openPort() {
   return true;
 }
 
+bool RplidarDriver::send(const std::vector<uint8_t>& bytes) {
+  if (options_.traffic) options_.traffic(true, bytes.data(), bytes.size(), now());
+  return port_.writeAll(bytes.data(), bytes.size());
+}
+
+long RplidarDriver::receive(uint8_t* buf, size_t size, double timeout_s) {
+  const long n = port_.read(buf, size, timeout_s);
+  if (n > 0 && options_.traffic) options_.traffic(false, buf, static_cast<size_t>(n), now());
+  return n;
+}
+
 bool RplidarDriver::command(const std::vector<uint8_t>& request, uint8_t type,
                             std::vector<uint8_t>& payload) {
-  if (!port_.writeAll(request.data(), request.size())) {
+  if (!send(request)) {
     setError(port_.lastError());
     return false;
   }
@@ -145,7 +156,7 @@ bool RplidarDriver::command(const std::vector<uint8_t>& request, uint8_t type,
       setError("rplidar " + options_.device + ": no answer to command " + hex);
       return false;
     }
-    const long n = port_.read(buf, sizeof buf, std::min(left, 0.05));
+    const long n = receive(buf, sizeof buf, std::min(left, 0.05));
     if (n < 0) {
       setError(port_.lastError());
       return false;
@@ -156,7 +167,7 @@ bool RplidarDriver::command(const std::vector<uint8_t>& request, uint8_t type,
 
 void RplidarDriver::stopScan() {
   const std::vector<uint8_t> req = RplidarProtocol::stop();
-  port_.writeAll(req.data(), req.size());
+  send(req);
   sleepFor(options_.stop_wait_s);
   port_.flushInput();
 }
@@ -174,7 +185,7 @@ bool RplidarDriver::checkHealth() {
       health_ = h;
     }
     const std::vector<uint8_t> req = RplidarProtocol::reset();
-    port_.writeAll(req.data(), req.size());
+    send(req);
     sleepFor(options_.reset_wait_s);
     port_.flushInput();
     if (!command(RplidarProtocol::getHealth(), RplidarProtocol::kAnsDevHealth, p) ||
@@ -303,7 +314,7 @@ void RplidarDriver::motor(bool on) {
   if (options_.motor == "pwm") {
     const std::vector<uint8_t> req =
         RplidarProtocol::setMotorPwm(static_cast<uint16_t>(on ? options_.motor_pwm : 0));
-    port_.writeAll(req.data(), req.size());
+    send(req);
   } else if (options_.motor == "dtr") {
     port_.setDtr(!on);  // fails harmlessly on a pty
   }
@@ -313,7 +324,7 @@ bool RplidarDriver::startScan() {
   motor(true);
   sleepFor(options_.motor_spinup_s);
   decoder_.expectDescriptor();
-  if (!port_.writeAll(scan_request_.data(), scan_request_.size())) {
+  if (!send(scan_request_)) {
     setError(port_.lastError());
     return false;
   }
@@ -395,7 +406,7 @@ void RplidarDriver::run() {
       backoff = std::min(backoff * 2.0, options_.reconnect_max_s);
       continue;
     }
-    const long n = port_.read(buf.data(), buf.size(), 0.05);
+    const long n = receive(buf.data(), buf.size(), 0.05);
     if (n < 0) {
       setError(port_.lastError());
       port_.close();
