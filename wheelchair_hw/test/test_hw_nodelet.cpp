@@ -6,6 +6,7 @@
 #include <geometry_msgs/Twist.h>
 #include <gtest/gtest.h>
 #include <nav_msgs/OccupancyGrid.h>
+#include <nodelet/NodeletLoad.h>
 #include <nav_msgs/Odometry.h>
 #include <ros/ros.h>
 #include <rosgraph_msgs/Log.h>
@@ -415,4 +416,50 @@ TEST_F(HwNodeletTest, RawTrafficIsRecordedOnLcm) {
     revolutions = std::max(revolutions, static_cast<int>(out.size()));
   }
   EXPECT_GT(revolutions, 5);
+}
+
+// The replay backend re-runs the recorded serial bytes through the same
+// decoder: a second Hw, loaded now into the same manager under another LiDAR
+// name, plays the log the first one is writing (up to where it is written),
+// paced by its stamps, and publishes scans of the same room in its own frame.
+TEST_F(HwNodeletTest, ReplayBackendPublishesTheRecordedScans) {
+  std::mutex mutex;
+  std::vector<sensor_msgs::LaserScan> scans;
+  ros::Subscriber sub = nh_->subscribe<sensor_msgs::LaserScan>(
+      "replayed/scan", 100, [&](const sensor_msgs::LaserScan::ConstPtr& m) {
+        std::lock_guard<std::mutex> lock(mutex);
+        scans.push_back(*m);
+      });
+  const std::string manager = ros::NodeHandle("~").param<std::string>("manager", "manager");
+  nh_->setParam("/hw_replay/lidars", std::vector<std::string>{"replayed"});
+  nh_->setParam("/hw_replay/replayed/backend", std::string("replay"));
+  nh_->setParam("/hw_replay/replayed/log", lcm_log_);
+  nh_->setParam("/hw_replay/replayed/channel", std::string("HW_SERIAL_laser"));
+  nh_->setParam("/hw_replay/replayed/realtime", true);
+  nh_->setParam("/hw_replay/lcm_url", std::string(""));
+  nh_->setParam("/hw_replay/base/backend", std::string("none"));
+  nodelet::NodeletLoad load;
+  load.request.name = "/hw_replay";
+  load.request.type = "wheelchair_hw/Hw";
+  ASSERT_TRUE(ros::service::waitForService("/" + manager + "/load_nodelet", ros::Duration(10.0)));
+  ASSERT_TRUE(ros::service::call("/" + manager + "/load_nodelet", load) && load.response.success);
+  ASSERT_TRUE(waitFor(
+      [&] {
+        std::lock_guard<std::mutex> lock(mutex);
+        return scans.size() >= 5;
+      },
+      30.0))
+      << "fewer than 5 scans replayed";
+  std::lock_guard<std::mutex> lock(mutex);
+  for (const auto& scan : scans) {
+    EXPECT_EQ(scan.header.frame_id, "replayed_link");
+    EXPECT_EQ(scan.ranges.size(), static_cast<size_t>(beams_));
+    int finite = 0;
+    for (float r : scan.ranges) finite += std::isfinite(r);
+    EXPECT_GT(finite, beams_ / 2);
+  }
+  // Moved to now, keeping the recorded spacing (10 Hz).
+  const double spacing = (scans[4].header.stamp - scans[0].header.stamp).toSec() / 4.0;
+  EXPECT_NEAR(spacing, 0.1, 0.05);
+  EXPECT_NEAR((ros::Time::now() - scans.front().header.stamp).toSec(), 0.0, 30.0);
 }

@@ -61,10 +61,22 @@ HwLidarConfig loadLidar(const HwParameters& p, const std::string& name, const st
 
   for (const std::string& u :
        p.unknown(name, {"backend", "device", "model", "baud", "scan_mode", "motor", "motor_pwm", "angle_offset", "x",
-                        "y", "z", "yaw", "fov", "beams", "min_range", "max_range", "rate_hz", "file"})) {
+                        "y", "z", "yaw", "fov", "beams", "min_range", "max_range", "rate_hz", "file", "log", "channel",
+                        "realtime", "speed"})) {
     config.warnings.push_back("unknown parameter " + u + " (ignored)");
   }
-  if (c.backend != "rplidar") return c;
+  if (c.backend == "replay") {
+    ReplayLidarDriver::Options& o = c.replay;
+    o.log_path = p.text(k + "log", "");
+    if (o.log_path.empty()) p.fail(k + "log", "the replay backend needs the LCM log to play");
+    o.channel = p.text(k + "channel", "HW_SERIAL_" + name);
+    o.realtime = p.boolean(k + "realtime", true);
+    o.speed = p.number(k + "speed", 1.0);
+    if (!(o.speed > 0.0)) p.fail(k + "speed", "must be > 0");
+    o.angle_offset = p.number(k + "angle_offset", 0.0);
+    o.mount = m;
+    return c;
+  }
 
   RplidarDriver::Options& r = c.rplidar;
   r.device = p.text(k + "device", r.device);

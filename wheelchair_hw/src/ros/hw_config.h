@@ -18,7 +18,11 @@
 //                      udpm://239.255.76.67:7667?ttl=0 (local only); "" turns it off
 //
 //   Per LiDAR, ~<name>/...
-//     backend          rplidar (default); replay: reported as not supported yet
+//     backend          rplidar (default) | replay (a recorded LCM log, re-run through
+//                      the same decoder; its stamps are moved to now, keeping their spacing)
+//     log, channel     replay: the LCM log (required) and its channel (default
+//                      HW_SERIAL_<name>)
+//     realtime, speed  replay: paced by the recorded stamps (default true, 1.0)
 //     device           serial device (default /dev/ttyUSB0)
 //     model            A1 | A2M8 | A2M7 | A3 (default A2M8): picks the baud rate
 //     baud             0 (default): the model's
@@ -54,6 +58,7 @@
 #include "hw_parameters.h"
 #include "wheelchair_hw/diff_drive_odometry.h"
 #include "wheelchair_hw/motor_commander.h"
+#include "wheelchair_hw/replay_lidar_driver.h"
 #include "wheelchair_hw/rplidar_driver.h"
 #include "wheelchair_hw/sensor_mount.h"
 #include "wheelchair_hw/slcan_transport.h"
@@ -66,6 +71,7 @@ struct HwLidarConfig {
   std::string backend = "rplidar";
   SensorMount mount;
   RplidarDriver::Options rplidar;  // backend rplidar (mount copied in)
+  ReplayLidarDriver::Options replay;  // backend replay (mount copied in)
 };
 
 struct HwBaseConfig {

@@ -40,6 +40,7 @@
 #include "wheelchair_hw/can_base_driver.h"
 #include "wheelchair_hw/lcm_can_transport.h"
 #include "wheelchair_hw/lcm_traffic.h"
+#include "wheelchair_hw/replay_lidar_driver.h"
 #include "wheelchair_hw/config_error.h"
 #include "wheelchair_hw/ros_conversions.h"
 #include "wheelchair_hw/signal_map.h"
@@ -63,6 +64,7 @@ class HwNodelet : public nodelet::Nodelet {
     HwLidarConfig config;
     std::unique_ptr<LidarDriver> driver;
     std::function<std::string()> last_error;  // the driver's reason, when it says
+    std::function<bool()> finished;           // a replay that has played its log
     ros::Publisher pub;
     std::thread thread;
   };
@@ -168,11 +170,11 @@ void HwNodelet::makeLidar(Lidar& lidar) {
     lidar.driver = std::move(driver);
     return;
   }
-  // ReplayLidarDriver (wheelchair_lcm) exists but is not wired in here yet: it
-  // hands out the log's stamps, which must first be mapped onto ROS time for
-  // tf and SLAM. Say so rather than start a LiDAR that never publishes.
-  throw ConfigError("ROS parameters of " + getPrivateNodeHandle().getNamespace(), "~" + c.name + "/backend",
-                    "backend '" + c.backend + "' is not supported by the Hw nodelet yet (known: rplidar)");
+  auto driver = std::make_unique<ReplayLidarDriver>(c.replay);
+  ReplayLidarDriver* raw = driver.get();
+  lidar.last_error = [raw] { return raw->lastError(); };
+  lidar.finished = [raw] { return raw->finished(); };
+  lidar.driver = std::move(driver);
 }
 
 void HwNodelet::makeBase() {
@@ -213,9 +215,19 @@ void HwNodelet::lidarLoop(Lidar& l) {
     NODELET_INFO("Hw: LiDAR %s: %s (firmware %s, serial %s) scanning", name.c_str(), info.model.c_str(),
                  info.firmware.c_str(), info.serial_number.c_str());
     bool first = true;
+    bool shifted = false;
+    double shift = 0.0;  // a replay's recorded stamps, moved to now
     Scan scan;
     while (!quitting()) {
-      if (!l.driver->nextRevolution(scan, kRevolutionWaitS)) continue;  // the driver reconnects by itself
+      if (!l.driver->nextRevolution(scan, kRevolutionWaitS)) {
+        if (l.finished && l.finished()) break;  // the replay is over
+        continue;  // the driver reconnects by itself
+      }
+      if (l.finished) {
+        if (!shifted) shift = rosNow() - scan.stamp;
+        shifted = true;
+        scan.stamp += shift;
+      }
       auto msg = boost::make_shared<sensor_msgs::LaserScan>();
       try {
         toLaserScan(scan, toRosTime(scan.stamp), *msg);
@@ -231,6 +243,11 @@ void HwNodelet::lidarLoop(Lidar& l) {
       }
     }
     l.driver->stop();
+    if (l.finished && l.finished()) {
+      NODELET_INFO("Hw: LiDAR %s: the replay reached the end of its log (%s)", name.c_str(),
+                   l.last_error().empty() ? "no error" : l.last_error().c_str());
+      return;
+    }
   }
 }
 
