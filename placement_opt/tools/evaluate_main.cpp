@@ -88,9 +88,9 @@ int main(int argc, char** argv) {
     const auto mounts = wheelchair_hw::SensorConfig::load(sensors_file, o.model);
     const SimSlamObjective objective(o);
     timespec cpu0{}, cpu1{};
-    clock_gettime(CLOCK_PROCESS_CPUTIME_ID, &cpu0);
+    clock_gettime(CLOCK_THREAD_CPUTIME_ID, &cpu0);
     const Score s = objective.evaluateMounts(mounts);
-    clock_gettime(CLOCK_PROCESS_CPUTIME_ID, &cpu1);
+    clock_gettime(CLOCK_THREAD_CPUTIME_ID, &cpu1);
     const double cpu_s = (cpu1.tv_sec - cpu0.tv_sec) + 1e-9 * (cpu1.tv_nsec - cpu0.tv_nsec);
     std::cout << wheelchair_hw::JsonObject()
                      .add("objective", s.value)
