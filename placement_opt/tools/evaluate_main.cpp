@@ -12,7 +12,10 @@
 #include "wheelchair_hw/config_error.h"
 #include "wheelchair_hw/config_reader.h"
 #include "wheelchair_hw/json_object.h"
+#include "wheelchair_hw/usage_error.h"
 #include "wheelchair_hw/sensor_config.h"
+
+using wheelchair_hw::UsageError;
 
 namespace {
 const char* const kUsage =
@@ -21,18 +24,6 @@ const char* const kUsage =
     "                [--trajectory online|revised]\n"
     "  defaults: small_room, back_and_forth, likelihood_field, 1 repeat, seed 1, eq4_11\n";
 
-struct UsageError : std::runtime_error {
-  using std::runtime_error::runtime_error;
-};
-
-long long integer(const std::string& flag, const std::string& text, long long lo) {
-  char* end = nullptr;
-  const long long v = std::strtoll(text.c_str(), &end, 10);
-  if (text.empty() || *end != '\0' || v < lo) {
-    throw UsageError(flag + ": '" + text + "' is not an integer >= " + std::to_string(lo));
-  }
-  return v;
-}
 }  // namespace
 
 int main(int argc, char** argv) {
@@ -55,9 +46,9 @@ int main(int argc, char** argv) {
       } else if (a == "--plugin") {
         plugin = value();
       } else if (a == "--repeats") {
-        o.repeats = static_cast<int>(integer(a, value(), 1));
+        o.repeats = static_cast<int>(UsageError::integer(a, value(), 1));
       } else if (a == "--seed") {
-        o.seed = static_cast<uint64_t>(integer(a, value(), 0));
+        o.seed = static_cast<uint64_t>(UsageError::integer(a, value(), 0));
       } else if (a == "--metric") {
         metric = value();
       } else if (a == "--slam-config") {

@@ -18,11 +18,14 @@
 #include "placement_opt/optimisation_run.h"
 #include "wheelchair_hw/config_error.h"
 #include "wheelchair_hw/json_object.h"
+#include "wheelchair_hw/usage_error.h"
 #include "wheelchair_hw/sensor_config.h"
 
 #ifndef PLACEMENT_REPORT_SCRIPT
 #define PLACEMENT_REPORT_SCRIPT ""
 #endif
+
+using wheelchair_hw::UsageError;
 
 namespace {
 const char* const kUsage =
@@ -33,19 +36,6 @@ const char* const kUsage =
     "  --workers  evaluations in parallel (default 1); results do not depend on it\n"
     "  --no-report  skip report.md and its plots\n";
 
-struct UsageError : std::runtime_error {
-  using std::runtime_error::runtime_error;
-};
-
-long long integer(const std::string& flag, const std::string& text, long long lo) {
-  char* end = nullptr;
-  errno = 0;
-  const long long v = std::strtoll(text.c_str(), &end, 10);
-  if (text.empty() || *end != '\0' || errno != 0 || v < lo) {
-    throw UsageError(flag + ": '" + text + "' is not an integer >= " + std::to_string(lo));
-  }
-  return v;
-}
 
 placement_opt::OptimisationRun* g_run = nullptr;
 void onSignal(int) {
@@ -136,9 +126,9 @@ int main(int argc, char** argv) {
       } else if (a == "--out") {
         options.out_dir = value();
       } else if (a == "--budget") {
-        options.budget = static_cast<std::size_t>(integer(a, value(), 1));
+        options.budget = static_cast<std::size_t>(UsageError::integer(a, value(), 1));
       } else if (a == "--workers") {
-        options.workers = static_cast<int>(integer(a, value(), 1));
+        options.workers = static_cast<int>(UsageError::integer(a, value(), 1));
       } else if (a == "--no-report") {
         report = false;
       } else if (a == "--help" || a == "-h") {

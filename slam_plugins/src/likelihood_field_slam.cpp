@@ -1,4 +1,5 @@
 #include "slam_plugins/likelihood_field_slam.h"
+#include "slam_plugins/map_matcher_options.h"
 
 #include <cmath>
 
@@ -17,20 +18,10 @@ LikelihoodFieldSlam::Options LikelihoodFieldSlam::readOptions(const SlamConfig& 
                "track_scans", "min_inlier_fraction", "max_correction", "max_rotation_correction", "odometry_sigma_xy",
                "odometry_sigma_xy_per_m", "odometry_sigma_theta", "odometry_sigma_theta_per_rad", "map_export"});
   Options o;
-  o.hit = r.number("hit", o.hit);
-  o.miss = r.number("miss", o.miss);
-  o.min_log_odds = r.number("min_log_odds", o.min_log_odds);
-  o.max_log_odds = r.number("max_log_odds", o.max_log_odds);
-  o.occupied_threshold = r.number("occupied_threshold", o.occupied_threshold);
+  readMapMatcherOptions(r, o);
   o.free_threshold = r.number("free_threshold", o.free_threshold);
-  o.max_free_range = r.number("max_free_range", o.max_free_range);
-  o.max_distance = r.number("max_distance", o.max_distance);
-  o.loss = r.text("loss", o.loss);
-  o.loss_scale = r.number("loss_scale", o.loss_scale);
-  o.max_iterations = r.integer("max_iterations", o.max_iterations);
   o.translation_tolerance = r.number("translation_tolerance", o.translation_tolerance);
   o.rotation_tolerance = r.number("rotation_tolerance", o.rotation_tolerance);
-  o.inlier_distance = r.number("inlier_distance", o.inlier_distance);
   o.rotation_search = r.number("rotation_search", o.rotation_search);
   o.rotation_search_step = r.number("rotation_search_step", o.rotation_search_step);
   o.search_skip_score = r.number("search_skip_score", o.search_skip_score);
@@ -38,40 +29,19 @@ LikelihoodFieldSlam::Options LikelihoodFieldSlam::readOptions(const SlamConfig& 
   o.velocity_fallback_drop = r.number("velocity_fallback_drop", o.velocity_fallback_drop);
   o.constant_velocity_margin = r.number("constant_velocity_margin", o.constant_velocity_margin);
   o.refine_ratio = r.number("refine_ratio", o.refine_ratio);
-  o.point_spacing = r.number("point_spacing", o.point_spacing);
-  o.max_points = r.integer("max_points", o.max_points);
   o.track_scans = r.boolean("track_scans", o.track_scans);
-  o.min_inlier_fraction = r.number("min_inlier_fraction", o.min_inlier_fraction);
-  o.max_correction = r.number("max_correction", o.max_correction);
-  o.max_rotation_correction = r.number("max_rotation_correction", o.max_rotation_correction);
   o.odometry_sigma_xy = r.number("odometry_sigma_xy", o.odometry_sigma_xy);
   o.odometry_sigma_xy_per_m = r.number("odometry_sigma_xy_per_m", o.odometry_sigma_xy_per_m);
   o.odometry_sigma_theta = r.number("odometry_sigma_theta", o.odometry_sigma_theta);
   o.odometry_sigma_theta_per_rad = r.number("odometry_sigma_theta_per_rad", o.odometry_sigma_theta_per_rad);
   o.map_export = r.text("map_export", o.map_export);
 
-  if (!(o.hit > 0.0)) r.fail("hit", "must be > 0");
-  if (!(o.miss < 0.0)) r.fail("miss", "must be < 0");
-  if (!(o.min_log_odds < 0.0)) r.fail("min_log_odds", "must be < 0");
-  if (!(o.max_log_odds > 0.0)) r.fail("max_log_odds", "must be > 0");
-  if (!(o.occupied_threshold >= 0.0 && o.occupied_threshold < o.max_log_odds)) {
-    r.fail("occupied_threshold", "must be in [0, max_log_odds)");
-  }
+  checkMapMatcherOptions(r, o, config.options.resolution);
   if (!(o.free_threshold <= o.occupied_threshold && o.free_threshold > o.min_log_odds)) {
     r.fail("free_threshold", "must be in (min_log_odds, occupied_threshold]");
   }
-  if (!(o.max_free_range >= 0.0)) r.fail("max_free_range", "must be >= 0");
-  const double res = config.options.resolution;
-  if (!(o.max_distance >= res && o.max_distance <= 126.0 * res)) {
-    r.fail("max_distance", "must be 1 to 126 cells of the map resolution");
-  }
-  RobustLoss::Kind kind;
-  if (!RobustLoss::parse(o.loss, kind)) r.fail("loss", "must be squared, huber, cauchy or tukey");
-  if (!(o.loss_scale > 0.0)) r.fail("loss_scale", "must be > 0");
-  if (o.max_iterations < 1 || o.max_iterations > 1000) r.fail("max_iterations", "must be in [1, 1000]");
   if (!(o.translation_tolerance > 0.0)) r.fail("translation_tolerance", "must be > 0");
   if (!(o.rotation_tolerance > 0.0)) r.fail("rotation_tolerance", "must be > 0");
-  if (!(o.inlier_distance > 0.0)) r.fail("inlier_distance", "must be > 0");
   if (!(o.rotation_search >= 0.0 && o.rotation_search <= M_PI)) r.fail("rotation_search", "must be in [0, pi]");
   if (!(o.rotation_search_step > 0.0)) r.fail("rotation_search_step", "must be > 0");
   if (!(o.search_skip_score >= 0.0 && o.search_skip_score <= 1.0)) r.fail("search_skip_score", "must be in [0, 1]");
@@ -85,11 +55,6 @@ LikelihoodFieldSlam::Options LikelihoodFieldSlam::readOptions(const SlamConfig& 
   if (!(o.constant_velocity_margin >= 0.0 && o.constant_velocity_margin < 1.0)) {
     r.fail("constant_velocity_margin", "must be in [0, 1)");
   }
-  if (!(o.point_spacing >= 0.0)) r.fail("point_spacing", "must be >= 0");
-  if (o.max_points < 0) r.fail("max_points", "must be >= 0");
-  if (!(o.min_inlier_fraction >= 0.0 && o.min_inlier_fraction <= 1.0)) r.fail("min_inlier_fraction", "must be in [0, 1]");
-  if (!(o.max_correction > 0.0)) r.fail("max_correction", "must be > 0");
-  if (!(o.max_rotation_correction > 0.0)) r.fail("max_rotation_correction", "must be > 0");
   if (!(o.odometry_sigma_xy >= 0.0)) r.fail("odometry_sigma_xy", "must be >= 0 (0: no prior)");
   if (!(o.odometry_sigma_xy_per_m >= 0.0)) r.fail("odometry_sigma_xy_per_m", "must be >= 0");
   if (!(o.odometry_sigma_theta >= 0.0)) r.fail("odometry_sigma_theta", "must be >= 0 (0: no prior)");

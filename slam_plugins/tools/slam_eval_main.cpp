@@ -17,6 +17,7 @@
 #include "slam_plugins/slam_backend.h"
 #include "slam_plugins/slam_config.h"
 #include "slam_plugins/slam_evaluation.h"
+#include "wheelchair_hw/usage_error.h"
 #include "wheelchair_hw/config_error.h"
 
 namespace {
@@ -33,9 +34,7 @@ const char* const kUsage =
     "  --out        output folder: trajectory.tum, trajectory_online.tum, map.yaml/.pgm, map.png,\n"
     "               path.png, metrics.json\n";
 
-struct UsageError : std::runtime_error {
-  using std::runtime_error::runtime_error;
-};
+using wheelchair_hw::UsageError;
 
 struct Arguments {
   std::string plugin, bag, relations, config, out;

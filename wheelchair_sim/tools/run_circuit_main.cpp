@@ -30,6 +30,7 @@
 #include <string>
 #include <vector>
 
+#include "wheelchair_hw/usage_error.h"
 #include "wheelchair_hw/atomic_file.h"
 #include "wheelchair_hw/config_error.h"
 #include "wheelchair_hw/json_object.h"
@@ -60,9 +61,7 @@ struct Interrupted : std::runtime_error {
 };
 
 // A command-line mistake: exit status 2 with the usage.
-struct UsageError : std::runtime_error {
-  using std::runtime_error::runtime_error;
-};
+using wheelchair_hw::UsageError;
 
 const char* kUsage =
     "usage: run_circuit --out DIR [--world W] [--circuit C] [--sensors FILE] [--seed N]\n"

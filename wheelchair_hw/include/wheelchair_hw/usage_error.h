@@ -1,0 +1,26 @@
+#pragma once
+
+#include <cerrno>
+#include <cstdlib>
+#include <stdexcept>
+#include <string>
+
+namespace wheelchair_hw {
+
+// A bad command line: every tool prints it with its usage and exits 2.
+struct UsageError : std::runtime_error {
+  using std::runtime_error::runtime_error;
+
+  // The integer `text` given to `flag`, at least `min`; a UsageError naming both otherwise.
+  static long long integer(const std::string& flag, const std::string& text, long long min) {
+    char* end = nullptr;
+    errno = 0;
+    const long long v = std::strtoll(text.c_str(), &end, 10);
+    if (text.empty() || *end != '\0' || errno != 0 || v < min) {
+      throw UsageError(flag + ": '" + text + "' is not an integer >= " + std::to_string(min));
+    }
+    return v;
+  }
+};
+
+}  // namespace wheelchair_hw
