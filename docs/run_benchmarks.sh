@@ -89,6 +89,27 @@ bench "RPLidar decoder (wheelchair_hw rplidar_decoder_bench)" \
 and turned into Scans; latency from the last byte of the packet that completes a revolution." \
   rosrun wheelchair_hw rplidar_decoder_bench
 
+# The Hw nodelet end to end needs a ROS master: one of its own, on a port of its own.
+latency_port=11399
+ROS_MASTER_URI=http://localhost:$latency_port roscore -p $latency_port > /dev/null 2>&1 &
+latency_master=$!
+sleep 5
+latency_modes() {
+  for mode in standard express dense ultra; do
+    ROS_MASTER_URI=http://localhost:$latency_port rosrun wheelchair_hw hw_latency_bench --mode "$mode" --scans 200 \
+      2> /dev/null | grep '^{'
+  done
+}
+bench "LaserScan latency through the Hw nodelet (wheelchair_hw hw_latency_bench)" \
+  "from the last byte of a revolution to the published LaserScan <= 2 ms" \
+  "The Hw nodelet loaded in-process (as in a nodelet manager) on a fake RPLidar on a pseudo-terminal, 10 Hz, 360
+samples; a subscriber in the same process takes the scans. Latency: from the write of the bytes that close a
+revolution (the first node of the next one; for capsules, the capsule after the one holding the boundary, which
+the decoder needs for the angles) to the subscriber's callback. 200 scans per mode." \
+  latency_modes
+kill "$latency_master" 2> /dev/null || true
+wait "$latency_master" 2> /dev/null || true
+
 # The placement optimiser of issue 4: one evaluation's wall time (a process of
 # its own, one core), use case 1 in full on two workers, and every optimiser
 # against Optuna's TPE at 500 evaluations over 5 seeds. BENCH_PLACEMENT=0 skips it.

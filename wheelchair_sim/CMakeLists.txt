@@ -44,8 +44,10 @@ if(CATKIN_ENABLE_TESTING)
     test/test_ray_caster.cpp
     test/test_odometry_noise.cpp
     test/test_simulation.cpp
-    test/test_circuit_files.cpp)
-  target_link_libraries(test_sim_core wheelchair_sim_core gtest_main)
+    test/test_circuit_files.cpp
+    test/test_live_simulation.cpp)
+  # wheelchair_can: the HAL's odometry, integrating the simulated encoder ticks.
+  target_link_libraries(test_sim_core wheelchair_sim_core wheelchair_can gtest_main)
   target_compile_definitions(test_sim_core PRIVATE WORLDS_DIR="${WORLDS_OUTPUT_DIR}")
 endif()
 
@@ -153,6 +155,16 @@ install(TARGETS wheelchair_sim_nodelet
   ARCHIVE DESTINATION ${CATKIN_PACKAGE_LIB_DESTINATION}
   LIBRARY DESTINATION ${CATKIN_PACKAGE_LIB_DESTINATION})
 install(FILES nodelet_plugins.xml DESTINATION ${CATKIN_PACKAGE_SHARE_DESTINATION})
+
+# The simulator as the Hw nodelet's `sim` driver backend (driver_backends.xml,
+# exported to wheelchair_hw's plugin class loader in package.xml).
+add_library(wheelchair_sim_driver_backend src/ros/sim_driver_backend_plugin.cpp)
+target_include_directories(wheelchair_sim_driver_backend PRIVATE ${ROS_SKIN_INCLUDE_DIRS})
+target_link_libraries(wheelchair_sim_driver_backend wheelchair_sim_core ${catkin_LIBRARIES})
+install(TARGETS wheelchair_sim_driver_backend
+  ARCHIVE DESTINATION ${CATKIN_PACKAGE_LIB_DESTINATION}
+  LIBRARY DESTINATION ${CATKIN_PACKAGE_LIB_DESTINATION})
+install(FILES driver_backends.xml DESTINATION ${CATKIN_PACKAGE_SHARE_DESTINATION})
 install(DIRECTORY launch DESTINATION ${CATKIN_PACKAGE_SHARE_DESTINATION})
 
 if(CATKIN_ENABLE_TESTING)
@@ -173,6 +185,11 @@ if(CATKIN_ENABLE_TESTING)
   # The nodelet in a manager, checked by a Python node.
   find_package(rostest REQUIRED)
   add_rostest(test/sim_nodelet.test DEPENDENCIES wheelchair_sim_nodelet)
+  # The Hw nodelet (wheelchair_hw) on this package's sim driver backend.
+  add_rostest_gtest(test_hw_sim_backend test/hw_sim_backend.test test/test_hw_sim_backend.cpp)
+  target_include_directories(test_hw_sim_backend PRIVATE ${ROS_SKIN_INCLUDE_DIRS})
+  target_link_libraries(test_hw_sim_backend ${catkin_LIBRARIES})
+  add_dependencies(test_hw_sim_backend wheelchair_sim_driver_backend wheelchair_hw_nodelet)
   if(TARGET small_room_worlds)
     add_dependencies(tests small_room_worlds)
   endif()

@@ -31,5 +31,6 @@
 
   <export>
     <nodelet plugin="${prefix}/nodelet_plugins.xml"/>
+    <wheelchair_hw plugin="${prefix}/driver_backends.xml"/>
   </export>
 </package>

@@ -11,7 +11,14 @@ if(TARGET wheelchair_rplidar AND TARGET wheelchair_can AND TARGET wheelchair_lcm
     ${catkin_LIBRARIES})
   add_dependencies(wheelchair_hw_nodelet ${catkin_EXPORTED_TARGETS})
 
-  install(TARGETS wheelchair_hw_nodelet
+  # Last byte of a revolution -> LaserScan delivered, through the real nodelet (needs a ROS master).
+  add_executable(hw_latency_bench src/ros/hw_latency_bench_main.cpp)
+  target_include_directories(hw_latency_bench PRIVATE ${catkin_INCLUDE_DIRS})
+  target_link_libraries(hw_latency_bench wheelchair_rplidar util ${catkin_LIBRARIES})
+  add_dependencies(hw_latency_bench wheelchair_hw_nodelet)
+
+  install(TARGETS wheelchair_hw_nodelet hw_latency_bench
+    RUNTIME DESTINATION ${CATKIN_PACKAGE_BIN_DESTINATION}
     ARCHIVE DESTINATION ${CATKIN_PACKAGE_LIB_DESTINATION}
     LIBRARY DESTINATION ${CATKIN_PACKAGE_LIB_DESTINATION})
   install(FILES nodelet_plugins.xml DESTINATION ${CATKIN_PACKAGE_SHARE_DESTINATION})

@@ -3,11 +3,13 @@
        roslaunch wheelchair_hw hw.launch lidar_device:=/dev/ttyUSB0 base_device:=/dev/ttyACM0
        roslaunch wheelchair_hw hw.launch config:=/path/hw.yaml   (several LiDARs, mounts: see
                                                                  src/ros/hw_config.h for the keys)
-     backend:=sim starts the simulator's nodelet (wheelchair_sim/Sim) instead: it publishes the
-     same topics and tf on sim time, from the world, sensors and model given here; the Hw
-     nodelet has no sim backend of its own. -->
+     backend:=hw_sim runs the same Hw nodelet on its sim driver backend (wheelchair_sim/SimBackend):
+     the LiDAR and the base in a simulated world, in real time, through the same odometry,
+     motor commander and watchdog as on the chair.
+     backend:=sim starts the simulator's own nodelet (wheelchair_sim/Sim) instead: the same
+     topics and tf on /clock, faster than real time if asked. -->
 <launch>
-  <arg name="backend" default="real"/>          <!-- real | sim -->
+  <arg name="backend" default="real"/>          <!-- real | hw_sim | sim -->
   <arg name="manager" default="hw_manager"/>
   <arg name="start_manager" default="true"/>    <!-- false: load into an existing manager -->
   <arg name="name" default="hw"/>
@@ -30,9 +32,33 @@
   <arg name="watchdog_timeout" default="0.25"/>
   <arg name="lcm_url" default="udpm://239.255.76.67:7667?ttl=0"/>  <!-- raw traffic on LCM; "" turns it off -->
 
-  <!-- sim: passed to wheelchair_sim/launch/sim.launch. -->
+  <!-- sim: passed to wheelchair_sim/launch/sim.launch; hw_sim: world, noise and seed to ~sim. -->
   <arg name="world" default="small_room"/>
   <arg name="rate_factor" default="1.0"/>
+  <arg name="noise" default="thesis"/>          <!-- hw_sim: thesis | probabilistic | none -->
+  <arg name="seed" default="1"/>
+
+  <group if="$(eval backend == 'hw_sim')">
+    <param name="use_sim_time" value="false"/>
+    <node if="$(arg start_manager)" pkg="nodelet" type="nodelet" name="$(arg manager)" args="manager"
+          output="screen" required="true"/>
+    <node pkg="nodelet" type="nodelet" name="$(arg name)" args="load wheelchair_hw/Hw $(arg manager)"
+          output="screen">
+      <param name="sensors" value="$(arg sensors)"/>
+      <param name="model" value="$(arg model)"/>
+      <param name="lcm_url" value="$(arg lcm_url)"/>
+      <rosparam if="$(eval config == '')" param="lidars" subst_value="true">[$(arg lidar)]</rosparam>
+      <param if="$(eval config == '')" name="$(arg lidar)/backend" value="sim"/>
+      <param if="$(eval config == '')" name="$(arg lidar)/beams" value="$(arg beams)"/>
+      <param if="$(eval config == '')" name="base/backend" value="sim"/>
+      <param if="$(eval config == '')" name="base/ticks_per_rev" value="$(arg ticks_per_rev)"/>
+      <param if="$(eval config == '')" name="base/watchdog_timeout" value="$(arg watchdog_timeout)"/>
+      <param name="sim/world" value="$(arg world)"/>
+      <param name="sim/noise" value="$(arg noise)"/>
+      <param name="sim/seed" value="$(arg seed)"/>
+      <rosparam if="$(eval config != '')" command="load" file="$(arg config)"/>
+    </node>
+  </group>
 
   <group if="$(eval backend == 'real')">
     <param name="use_sim_time" value="false"/>

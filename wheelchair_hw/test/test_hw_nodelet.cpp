@@ -463,3 +463,62 @@ TEST_F(HwNodeletTest, ReplayBackendPublishesTheRecordedScans) {
   EXPECT_NEAR(spacing, 0.1, 0.05);
   EXPECT_NEAR((ros::Time::now() - scans.front().header.stamp).toSec(), 0.0, 30.0);
 }
+
+// The base's replay backend: the CAN frames of the same log through the same
+// signal map and odometry re-run the recorded drive; a
+// third Hw publishes it on replayed/odom (no tf, so it does not fight the live one).
+TEST_F(HwNodeletTest, ReplayBaseBackendReRunsTheRecordedDrive) {
+  std::mutex mutex;
+  std::vector<nav_msgs::Odometry> replayed;
+  ros::Subscriber sub = nh_->subscribe<nav_msgs::Odometry>(
+      "replayed/odom", 100000, [&](const nav_msgs::Odometry::ConstPtr& m) {
+        std::lock_guard<std::mutex> lock(mutex);
+        replayed.push_back(*m);
+      });
+  const std::vector<OdomSample> live = topics_->odom();
+  ASSERT_FALSE(live.empty());
+  double live_max_x = 0.0;
+  for (const OdomSample& s : live) live_max_x = std::max(live_max_x, s.x);
+  ASSERT_GT(live_max_x, 0.1) << "the live chair did not drive in the tests before";
+
+  std::string signals;
+  ASSERT_TRUE(nh_->getParam("/hw/base/signals", signals));
+  const std::string manager = ros::NodeHandle("~").param<std::string>("manager", "manager");
+  nh_->setParam("/hw_base_replay/lidars", std::vector<std::string>{});
+  nh_->setParam("/hw_base_replay/lcm_url", std::string(""));
+  nh_->setParam("/hw_base_replay/publish_tf", false);
+  nh_->setParam("/hw_base_replay/base/backend", std::string("replay"));
+  nh_->setParam("/hw_base_replay/base/log", lcm_log_);
+  // Paced (4 x), so that the subscription is up before the recorded drive plays.
+  nh_->setParam("/hw_base_replay/base/realtime", true);
+  nh_->setParam("/hw_base_replay/base/speed", 4.0);
+  nh_->setParam("/hw_base_replay/base/signals", signals);
+  nodelet::NodeletLoad load;
+  load.request.name = "/hw_base_replay";
+  load.request.type = "wheelchair_hw/Hw";
+  load.request.remap_source_args = {"/odom", "/cmd_vel", "/e_stop"};
+  load.request.remap_target_args = {"/replayed/odom", "/replayed/cmd_vel", "/replayed/e_stop"};
+  ASSERT_TRUE(ros::service::call("/" + manager + "/load_nodelet", load) && load.response.success);
+  // Done when nothing new comes for a second.
+  std::size_t seen = 0;
+  double quiet_since = wallNow();
+  ASSERT_TRUE(waitFor(
+      [&] {
+        std::lock_guard<std::mutex> lock(mutex);
+        if (replayed.size() != seen) {
+          seen = replayed.size();
+          quiet_since = wallNow();
+        }
+        return seen > 100 && wallNow() - quiet_since > 1.0;
+      },
+      30.0))
+      << "the base replay published " << seen << " odometry messages";
+  std::lock_guard<std::mutex> lock(mutex);
+  double replay_max_x = 0.0;
+  for (const nav_msgs::Odometry& o : replayed) {
+    EXPECT_EQ(o.header.frame_id, "odom");
+    replay_max_x = std::max(replay_max_x, o.pose.pose.position.x);
+  }
+  // The same encoder counts through the same odometry: the same furthest point.
+  EXPECT_NEAR(replay_max_x, live_max_x, 0.01);
+}

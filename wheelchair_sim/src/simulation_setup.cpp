@@ -17,8 +17,12 @@ SimulationSetup::SimulationSetup(const Options& options) : options_(options) {
   if (!(options_.tick > 0.0 && options_.tick <= 1.0)) throw ConfigError("", p + "tick", "must be in (0, 1] s");
 
   model_ = options_.model.empty() ? wheelchair_hw::WheelchairModel() : wheelchair_hw::WheelchairModel::load(options_.model);
-  sensors_ = options_.sensors.empty() ? wheelchair_hw::SensorConfig::defaults(model_)
-                                      : wheelchair_hw::SensorConfig::load(options_.sensors, model_);
+  if (!options_.mounts.empty()) {
+    sensors_ = options_.mounts;
+  } else {
+    sensors_ = options_.sensors.empty() ? wheelchair_hw::SensorConfig::defaults(model_)
+                                        : wheelchair_hw::SensorConfig::load(options_.sensors, model_);
+  }
 
   std::unique_ptr<OdometryNoise> noise;
   try {

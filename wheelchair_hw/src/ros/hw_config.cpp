@@ -26,7 +26,7 @@ HwLidarConfig loadLidar(const HwParameters& p, const std::string& name, const st
   const std::string k = name + "/";
   HwLidarConfig c;
   c.name = name;
-  c.backend = p.choice(k + "backend", "rplidar", {"rplidar", "replay"});
+  c.backend = p.choice(k + "backend", "rplidar", {"rplidar", "replay", "sim"});
 
   // The mount: the sensor file's entry of this name, else the defaults of a
   // full-circle RPLidar at base_link; single values given as parameters win.
@@ -65,6 +65,7 @@ HwLidarConfig loadLidar(const HwParameters& p, const std::string& name, const st
                         "realtime", "speed"})) {
     config.warnings.push_back("unknown parameter " + u + " (ignored)");
   }
+  if (c.backend == "sim") return c;
   if (c.backend == "replay") {
     ReplayLidarDriver::Options& o = c.replay;
     o.log_path = p.text(k + "log", "");
@@ -100,9 +101,10 @@ HwLidarConfig loadLidar(const HwParameters& p, const std::string& name, const st
 
 HwBaseConfig loadBase(const HwParameters& p, const WheelchairModel& model, HwConfig& config) {
   HwBaseConfig b;
-  b.backend = p.choice("base/backend", "can", {"can", "none"});
+  b.backend = p.choice("base/backend", "can", {"can", "replay", "sim", "none"});
   for (const std::string& u :
-       p.unknown("base", {"backend", "transport", "device", "baud", "bitrate", "interface", "signals", "ticks_per_rev",
+       p.unknown("base", {"backend", "log", "channel", "realtime", "speed", "transport", "device", "baud", "bitrate",
+                          "interface", "signals", "ticks_per_rev",
                           "wheel_separation", "wheel_diameter", "max_linear_velocity", "max_angular_velocity",
                           "max_linear_acceleration", "max_angular_acceleration", "watchdog_timeout",
                           "command_rate"})) {
@@ -110,8 +112,18 @@ HwBaseConfig loadBase(const HwParameters& p, const WheelchairModel& model, HwCon
   }
   if (b.backend == "none") return b;
 
-  b.transport = p.choice("base/transport", "slcan", {"slcan", "socketcan"});
-  if (b.transport == "slcan") {
+  if (b.backend == "replay") {
+    ReplayBaseDriver::Options& o = b.replay;
+    o.log_path = p.text("base/log", "");
+    if (o.log_path.empty()) p.fail("base/log", "the replay backend needs the LCM log to play");
+    o.channel = p.text("base/channel", "HW_CAN_base");
+    o.realtime = p.boolean("base/realtime", true);
+    o.speed = p.number("base/speed", 1.0);
+    if (!(o.speed > 0.0)) p.fail("base/speed", "must be > 0");
+  } else if (b.backend == "can") {
+    b.transport = p.choice("base/transport", "slcan", {"slcan", "socketcan"});
+  }
+  if (b.backend == "can" && b.transport == "slcan") {
     b.slcan.device = p.text("base/device", b.slcan.device);
     if (b.slcan.device.empty()) p.fail("base/device", "must not be empty");
     b.slcan.baud = p.integer("base/baud", b.slcan.baud);
@@ -121,11 +133,11 @@ HwBaseConfig loadBase(const HwParameters& p, const WheelchairModel& model, HwCon
     bool ok = false;
     for (int r : kBitrates) ok = ok || r == b.slcan.bitrate;
     if (!ok) p.fail("base/bitrate", "not an SLCAN bitrate (10k, 20k, 50k, 100k, 125k, 250k, 500k, 800k, 1M)");
-  } else {
+  } else if (b.backend == "can") {
     b.socketcan.interface = p.text("base/interface", b.socketcan.interface);
     if (b.socketcan.interface.empty()) p.fail("base/interface", "must not be empty");
   }
-  b.signals = p.requiredText("base/signals");
+  if (b.backend != "sim") b.signals = p.requiredText("base/signals");
 
   b.odometry = DiffDriveOdometry::Options::fromModel(model);
   b.odometry.ticks_per_revolution = p.positive("base/ticks_per_rev", b.odometry.ticks_per_revolution);
@@ -156,7 +168,8 @@ HwBaseConfig loadBase(const HwParameters& p, const WheelchairModel& model, HwCon
 HwConfig HwConfig::load(const HwParameters& p) {
   HwConfig c;
   const std::vector<std::string> names = p.names("lidars", {});
-  std::set<std::string> known{"lidars", "sensors", "model", "odom_frame", "base_frame", "publish_tf", "lcm_url", "base"};
+  std::set<std::string> known{"lidars", "sensors", "model", "odom_frame", "base_frame", "publish_tf", "lcm_url", "base",
+                              "sim"};
   known.insert(names.begin(), names.end());  // their groups are checked per LiDAR
   for (const std::string& u : p.unknown("", known)) c.warnings.push_back("unknown parameter " + u + " (ignored)");
 
@@ -167,8 +180,8 @@ HwConfig HwConfig::load(const HwParameters& p) {
   c.publish_tf = p.boolean("publish_tf", c.publish_tf);
   c.lcm_url = p.text("lcm_url", c.lcm_url);
 
-  const std::string model_file = p.text("model", "");
-  const WheelchairModel model = model_file.empty() ? WheelchairModel() : WheelchairModel::load(model_file);
+  c.model_file = p.text("model", "");
+  const WheelchairModel model = c.model_file.empty() ? WheelchairModel() : WheelchairModel::load(c.model_file);
   const std::string sensors_file = p.text("sensors", "");
   const std::vector<SensorMount> mounts =
       sensors_file.empty() ? std::vector<SensorMount>() : SensorConfig::load(sensors_file, model);
@@ -178,7 +191,26 @@ HwConfig HwConfig::load(const HwParameters& p) {
     c.lidars.push_back(loadLidar(p, name, mounts, sensors_file, model, c));
   }
   c.base = loadBase(p, model, c);
+
+  c.sim_parameters = p.scalars("sim");
+  auto plugin = c.sim_parameters.find("plugin");
+  if (plugin != c.sim_parameters.end()) {
+    c.sim_plugin = plugin->second;
+    if (c.sim_plugin.empty()) p.fail("sim/plugin", "must not be empty");
+    c.sim_parameters.erase(plugin);
+  }
+  if (!c.usesSim() && !c.sim_parameters.empty()) {
+    c.warnings.push_back("~sim is set but no LiDAR and not the base use backend sim (ignored)");
+  }
   return c;
+}
+
+bool HwConfig::usesSim() const {
+  if (base.backend == "sim") return true;
+  for (const HwLidarConfig& l : lidars) {
+    if (l.backend == "sim") return true;
+  }
+  return false;
 }
 
 }  // namespace wheelchair_hw

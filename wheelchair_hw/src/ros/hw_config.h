@@ -20,6 +20,7 @@
 //   Per LiDAR, ~<name>/...
 //     backend          rplidar (default) | replay (a recorded LCM log, re-run through
 //                      the same decoder; its stamps are moved to now, keeping their spacing)
+//                      | sim (the simulator, see ~sim below)
 //     log, channel     replay: the LCM log (required) and its channel (default
 //                      HW_SERIAL_<name>)
 //     realtime, speed  replay: paced by the recorded stamps (default true, 1.0)
@@ -35,13 +36,17 @@
 //     min_range, max_range, rate_hz   (defaults 0.15 m, 12 m, 10 Hz)
 //
 //   The drive base, ~base/...
-//     backend          can (default) | none (no odometry, cmd_vel ignored)
+//     backend          can (default) | replay (the CAN frames of an LCM log through the
+//                      same signal map; commands are dropped) | sim | none (no odometry,
+//                      cmd_vel ignored)
+//     log, channel     replay: the LCM log (required) and its channel (default HW_CAN_base)
+//     realtime, speed  replay: paced by the recorded stamps (default true, 1.0)
 //     transport        slcan (default) | socketcan
 //     device, baud     SLCAN serial device (default /dev/ttyACM0) and speed (115200)
 //     bitrate          CAN bitrate for SLCAN (default 500000)
 //     interface        SocketCAN interface (default can0)
-//     signals          signal map YAML (required; the launch file passes
-//                      config/can_signals.yaml)
+//     signals          signal map YAML (required for can and replay; the launch file
+//                      passes config/can_signals.yaml)
 //     ticks_per_rev    encoder counts per wheel turn (default 4096)
 //     wheel_separation, wheel_diameter                    (default: the model's)
 //     max_linear_velocity, max_angular_velocity,
@@ -49,15 +54,22 @@
 //     watchdog_timeout no cmd_vel for this long: zero command (default 0.25 s)
 //     command_rate     wheel commands per second (default 50 Hz)
 //
-// The simulator is not a backend of this nodelet: wheelchair_sim/Sim publishes
-// the same topics and tf (launch/hw.launch backend:=sim starts it instead).
+//   The simulator, for LiDARs and base of backend sim: one world under all of them,
+//   in real time (wheelchair_hw::DriverBackend, loaded through pluginlib), ~sim/...
+//     plugin           default wheelchair_sim/SimBackend
+//     world, noise, seed, x, y, yaw, tick, range_noise: passed to the plugin
+//                      (wheelchair_sim/sim_driver_backend.h lists them)
+// For faster-than-real-time runs on /clock, wheelchair_sim/Sim publishes the same
+// topics and tf instead (launch/hw.launch backend:=sim starts it).
 
+#include <map>
 #include <string>
 #include <vector>
 
 #include "hw_parameters.h"
 #include "wheelchair_hw/diff_drive_odometry.h"
 #include "wheelchair_hw/motor_commander.h"
+#include "wheelchair_hw/replay_base_driver.h"
 #include "wheelchair_hw/replay_lidar_driver.h"
 #include "wheelchair_hw/rplidar_driver.h"
 #include "wheelchair_hw/sensor_mount.h"
@@ -75,11 +87,12 @@ struct HwLidarConfig {
 };
 
 struct HwBaseConfig {
-  std::string backend = "can";  // can | none
+  std::string backend = "can";  // can | replay | sim | none
   std::string transport = "slcan";
   SlcanTransport::Options slcan;
   SocketCanTransport::Options socketcan;
   std::string signals;
+  ReplayBaseDriver::Options replay;  // backend replay
   DiffDriveOdometry::Options odometry;
   MotorCommander::Options commander;
   double command_rate_hz = 50.0;
@@ -92,6 +105,11 @@ struct HwConfig {
   std::string base_frame = "base_link";
   bool publish_tf = true;
   std::string lcm_url = "udpm://239.255.76.67:7667?ttl=0";
+  std::string model_file;  // "" for the default chair
+  // The sim backend: its plugin and its own parameters (~sim/..., as text).
+  std::string sim_plugin = "wheelchair_sim/SimBackend";
+  std::map<std::string, std::string> sim_parameters;
+  bool usesSim() const;
   std::vector<std::string> warnings;  // unknown parameters and the like
 
   // Throws ConfigError naming the parameter (or file and key) on a bad value.

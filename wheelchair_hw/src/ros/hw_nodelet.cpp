@@ -2,6 +2,9 @@
 // chosen by parameters (hw_config.h lists them all); the drivers, odometry and
 // motor commander are the ROS-free core, this file moves their data.
 //
+// Backends:  rplidar | replay | sim per LiDAR, can | replay | sim | none for the
+//            base; sim is a DriverBackend plugin (wheelchair_sim/SimBackend) that
+//            puts the base and every sim LiDAR in one simulated world.
 // Publishes  <name>/scan (sensor_msgs/LaserScan, frame <name>_link) per LiDAR,
 //            odom (nav_msgs/Odometry) and tf odom -> base_link from the encoders,
 //            the static base_link -> <name>_link mounts.
@@ -11,13 +14,15 @@
 // Threads:   one per LiDAR (open with backoff, then revolution after revolution)
 //            and one for the base (encoder reads between the command ticks, so the
 //            BaseDriver is only ever used from one thread).
-// Time:      stamps are ROS time (wall time on the chair; use_sim_time is for the
-//            simulator, whose own nodelet wheelchair_sim/Sim publishes these topics).
+// Time:      stamps are ROS time (wall time on the chair, and for the sim backend,
+//            which runs in real time; replays are moved to now). Faster than real
+//            time on /clock is wheelchair_sim/Sim's job, which publishes these topics.
 // A bad parameter is reported (NODELET_ERROR naming it) and the nodelet stays
 // idle; the manager and the other nodelets keep running.
 #include <geometry_msgs/Twist.h>
 #include <nodelet/nodelet.h>
 #include <pluginlib/class_list_macros.hpp>
+#include <pluginlib/class_loader.hpp>
 #include <ros/ros.h>
 #include <sensor_msgs/LaserScan.h>
 #include <std_msgs/Bool.h>
@@ -38,8 +43,10 @@
 #include "hw_config.h"
 #include "hw_parameters.h"
 #include "wheelchair_hw/can_base_driver.h"
+#include "wheelchair_hw/driver_backend.h"
 #include "wheelchair_hw/lcm_can_transport.h"
 #include "wheelchair_hw/lcm_traffic.h"
+#include "wheelchair_hw/replay_base_driver.h"
 #include "wheelchair_hw/replay_lidar_driver.h"
 #include "wheelchair_hw/config_error.h"
 #include "wheelchair_hw/ros_conversions.h"
@@ -70,7 +77,8 @@ class HwNodelet : public nodelet::Nodelet {
   };
 
   void onInit() override;
-  void makeLidar(Lidar& lidar);
+  void makeBackend();
+  void makeLidar(Lidar& lidar, std::size_t index);
   void makeBase();
   void lidarLoop(Lidar& lidar);
   void baseLoop();
@@ -83,10 +91,16 @@ class HwNodelet : public nodelet::Nodelet {
   void shutdown();
 
   HwConfig config_;
+  // Before the drivers, so that they go first: a plugin's drivers run its library's code.
+  std::unique_ptr<pluginlib::ClassLoader<DriverBackend>> backend_loader_;
+  pluginlib::UniquePtr<DriverBackend> backend_;
   std::vector<std::unique_ptr<Lidar>> lidars_;
 
   std::unique_ptr<LcmTraffic> traffic_;  // the raw traffic on LCM, for lcm-logger and replay
-  std::unique_ptr<CanBaseDriver> base_;
+  std::unique_ptr<BaseDriver> base_;
+  std::function<std::string()> base_error_;  // the driver's reason, when it says
+  std::function<bool()> base_finished_;      // a replay that has played its log
+  std::string base_description_ = "none";
   std::unique_ptr<DiffDriveOdometry> odometry_;
   std::unique_ptr<MotorCommander> commander_;
   std::thread base_thread_;
@@ -111,18 +125,20 @@ void HwNodelet::onInit() {
     lcm.provider_url = config_.lcm_url;
     traffic_ = std::make_unique<LcmTraffic>(lcm);
     if (!config_.lcm_url.empty() && !traffic_->ok()) NODELET_WARN("Hw: no LCM traffic: %s", traffic_->error().c_str());
-    for (const HwLidarConfig& c : config_.lidars) {
+    if (config_.usesSim()) makeBackend();
+    for (std::size_t i = 0; i < config_.lidars.size(); ++i) {
       auto lidar = std::make_unique<Lidar>();
-      lidar->config = c;
-      makeLidar(*lidar);
+      lidar->config = config_.lidars[i];
+      makeLidar(*lidar, i);
       lidars_.push_back(std::move(lidar));
     }
-    if (config_.base.backend == "can") makeBase();
+    if (config_.base.backend != "none") makeBase();
   } catch (const std::exception& e) {
     // No throw: the manager stays up and nothing restarts this nodelet in a loop.
     NODELET_ERROR("Hw: %s", e.what());
     lidars_.clear();
     base_.reset();
+    backend_.reset();
     return;
   }
   for (const std::string& w : config_.warnings) NODELET_WARN("Hw: %s", w.c_str());
@@ -146,16 +162,39 @@ void HwNodelet::onInit() {
     NODELET_WARN("Hw: ~base/backend is none: no odometry, cmd_vel is not followed");
   }
   for (auto& l : lidars_) l->thread = std::thread(&HwNodelet::lidarLoop, this, std::ref(*l));
-  std::string base = "none";
-  if (base_) {
-    base = config_.base.transport == "slcan" ? "CAN over SLCAN on " + config_.base.slcan.device
-                                             : "SocketCAN " + config_.base.socketcan.interface;
-  }
-  NODELET_INFO("Hw: %zu LiDAR(s), base: %s", lidars_.size(), base.c_str());
+  NODELET_INFO("Hw: %zu LiDAR(s), base: %s", lidars_.size(), base_description_.c_str());
 }
 
-void HwNodelet::makeLidar(Lidar& lidar) {
+void HwNodelet::makeBackend() {
+  // The sim LiDARs' mounts, in the order of their indices below.
+  DriverBackend::Settings s;
+  s.parameters = config_.sim_parameters;
+  s.parameter_source = "ROS parameters of " + getPrivateNodeHandle().getNamespace();
+  s.parameter_prefix = "~sim/";
+  s.model = config_.model_file;
+  for (const HwLidarConfig& l : config_.lidars) {
+    if (l.backend == "sim") s.mounts.push_back(l.mount);
+  }
+  s.ticks_per_revolution = config_.base.odometry.ticks_per_revolution;
+  s.clock = rosNow;
+  try {
+    backend_loader_ = std::make_unique<pluginlib::ClassLoader<DriverBackend>>("wheelchair_hw", "wheelchair_hw::DriverBackend");
+    backend_ = backend_loader_->createUniqueInstance(config_.sim_plugin);
+  } catch (const pluginlib::PluginlibException& e) {
+    throw ConfigError(s.parameter_source, "~sim/plugin", "cannot load driver backend '" + config_.sim_plugin + "': " + e.what());
+  }
+  backend_->configure(s);
+}
+
+void HwNodelet::makeLidar(Lidar& lidar, std::size_t index) {
   const HwLidarConfig& c = lidar.config;
+  if (c.backend == "sim") {
+    std::size_t sim_index = 0;  // among the sim LiDARs
+    for (std::size_t i = 0; i < index; ++i) sim_index += config_.lidars[i].backend == "sim" ? 1 : 0;
+    lidar.driver = backend_->makeLidar(sim_index);
+    lidar.last_error = [] { return std::string("simulated"); };
+    return;
+  }
   if (c.backend == "rplidar") {
     RplidarDriver::Options o = c.rplidar;
     o.clock = rosNow;
@@ -179,17 +218,38 @@ void HwNodelet::makeLidar(Lidar& lidar) {
 
 void HwNodelet::makeBase() {
   const HwBaseConfig& c = config_.base;
-  SignalMap map = SignalMap::load(c.signals);  // ConfigError names the file and key
-  std::unique_ptr<CanTransport> transport;
-  if (c.transport == "slcan") {
-    transport = std::make_unique<SlcanTransport>(c.slcan);
+  if (c.backend == "sim") {
+    base_ = backend_->makeBase();
+    base_error_ = [] { return std::string("simulated"); };
+    base_description_ = "simulated (" + config_.sim_plugin + ")";
+  } else if (c.backend == "replay") {
+    auto driver = std::make_unique<ReplayBaseDriver>(SignalMap::load(c.signals), c.replay);
+    ReplayBaseDriver* raw = driver.get();
+    base_error_ = [raw] { return raw->lastError(); };
+    base_finished_ = [raw] { return raw->finished(); };
+    base_ = std::move(driver);
+    base_description_ = "replay of " + c.replay.log_path + " (" + c.replay.channel + ")";
   } else {
-    transport = std::make_unique<SocketCanTransport>(c.socketcan);
+    SignalMap map = SignalMap::load(c.signals);  // ConfigError names the file and key
+    std::unique_ptr<CanTransport> transport;
+    if (c.transport == "slcan") {
+      transport = std::make_unique<SlcanTransport>(c.slcan);
+      base_description_ = "CAN over SLCAN on " + c.slcan.device;
+    } else {
+      transport = std::make_unique<SocketCanTransport>(c.socketcan);
+      base_description_ = "SocketCAN " + c.socketcan.interface;
+    }
+    transport = std::make_unique<LcmCanTransport>(std::move(transport), *traffic_, "base", rosNow);
+    CanBaseDriver::Options o;
+    o.clock = rosNow;
+    auto driver = std::make_unique<CanBaseDriver>(std::move(transport), std::move(map), o);
+    CanBaseDriver* raw = driver.get();
+    base_error_ = [raw] {
+      return raw->lastError().empty() ? std::string(raw->transport().isOpen() ? "bus busy or off" : "bus closed")
+                                      : raw->lastError();
+    };
+    base_ = std::move(driver);
   }
-  transport = std::make_unique<LcmCanTransport>(std::move(transport), *traffic_, "base", rosNow);
-  CanBaseDriver::Options o;
-  o.clock = rosNow;
-  base_ = std::make_unique<CanBaseDriver>(std::move(transport), std::move(map), o);
   odometry_ = std::make_unique<DiffDriveOdometry>(c.odometry);
   commander_ = std::make_unique<MotorCommander>(c.commander);
 }
@@ -262,7 +322,7 @@ void HwNodelet::publishOdometry(const ros::Time& stamp) {
 void HwNodelet::baseLoop() {
   double backoff = kBackoffMinS;
   while (!quitting() && !base_->open()) {
-    NODELET_WARN_THROTTLE(5.0, "Hw: base: not opened (%s); retrying", base_->lastError().c_str());
+    NODELET_WARN_THROTTLE(5.0, "Hw: base: not opened (%s); retrying", base_error_().c_str());
     if (!pause(backoff)) return;
     backoff = std::min(2.0 * backoff, kBackoffMaxS);
   }
@@ -272,12 +332,25 @@ void HwNodelet::baseLoop() {
   const double period = 1.0 / config_.base.command_rate_hz;
   double next_command = steadySeconds();
   bool first = true;
+  bool shifted = false;
+  double shift = 0.0;  // a replay's recorded stamps, moved to now
   while (!quitting()) {
     // Encoder frames until the next command is due (at least a millisecond, so
     // that queued frames are taken even when late).
     const double wait = std::max(0.001, next_command - steadySeconds());
     WheelState state;
-    if (base_->read(state, wait) && odometry_->update(state)) {
+    const bool got = base_->read(state, wait);
+    if (!got && base_finished_ && base_finished_()) {
+      const std::string why = base_error_();
+      NODELET_INFO("Hw: base: the replay reached the end of its log (%s)", why.empty() ? "no error" : why.c_str());
+      break;
+    }
+    if (got && base_finished_) {
+      if (!shifted) shift = rosNow() - state.stamp;
+      shifted = true;
+      state.stamp += shift;
+    }
+    if (got && odometry_->update(state)) {
       try {
         publishOdometry(toRosTime(state.stamp));
         if (first) NODELET_INFO("Hw: base: first odometry");
@@ -291,8 +364,7 @@ void HwNodelet::baseLoop() {
       const WheelCommand command = commander_->update();
       traffic_->publishMotorCommand(rosNow(), command);
       if (!base_->write(command)) {
-        NODELET_WARN_THROTTLE(5.0, "Hw: base: wheel command not sent (bus %s)",
-                              base_->transport().isOpen() ? "busy or off" : "closed");
+        NODELET_WARN_THROTTLE(5.0, "Hw: base: wheel command not sent (%s)", base_error_().c_str());
       }
       next_command += period;
       if (next_command < now) next_command = now + period;  // fell behind: no burst

@@ -4,6 +4,7 @@
 
 #include <cctype>
 #include <cmath>
+#include <sstream>
 
 #include "wheelchair_hw/config_error.h"
 
@@ -100,6 +101,38 @@ std::vector<std::string> HwParameters::names(const std::string& key,
     }
     if (!seen.insert(name).second) fail(where, "'" + name + "' is listed twice");
     out.push_back(name);
+  }
+  return out;
+}
+
+std::map<std::string, std::string> HwParameters::scalars(const std::string& group) const {
+  std::map<std::string, std::string> out;
+  XmlRpc::XmlRpcValue v;
+  if (!get(group, v)) return out;
+  if (v.getType() != XmlRpc::XmlRpcValue::TypeStruct) fail(group, "expected a group of parameters");
+  for (auto it = v.begin(); it != v.end(); ++it) {
+    const std::string key = group + "/" + it->first;
+    XmlRpc::XmlRpcValue& item = it->second;
+    switch (item.getType()) {
+      case XmlRpc::XmlRpcValue::TypeString:
+        out[it->first] = static_cast<std::string>(item);
+        break;
+      case XmlRpc::XmlRpcValue::TypeInt:
+        out[it->first] = std::to_string(static_cast<int>(item));
+        break;
+      case XmlRpc::XmlRpcValue::TypeDouble: {
+        std::ostringstream text;
+        text.precision(17);
+        text << static_cast<double>(item);
+        out[it->first] = text.str();
+        break;
+      }
+      case XmlRpc::XmlRpcValue::TypeBoolean:
+        out[it->first] = static_cast<bool>(item) ? "true" : "false";
+        break;
+      default:
+        fail(key, "expected a single value (string, number or boolean)");
+    }
   }
   return out;
 }

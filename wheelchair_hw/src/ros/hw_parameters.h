@@ -6,6 +6,7 @@
 
 #include <ros/node_handle.h>
 
+#include <map>
 #include <set>
 #include <string>
 #include <vector>
@@ -30,6 +31,10 @@ class HwParameters {
                      const std::vector<std::string>& choices) const;
   // A list of non-empty, distinct names (each usable as a ROS name).
   std::vector<std::string> names(const std::string& key, const std::vector<std::string>& fallback) const;
+
+  // The scalars (string, number, boolean) directly under `group`, as text;
+  // a list or a nested group there is a ConfigError.
+  std::map<std::string, std::string> scalars(const std::string& group) const;
 
   // Private parameters under `group` ("" for the top level) not in `known`.
   std::vector<std::string> unknown(const std::string& group, const std::set<std::string>& known) const;

@@ -24,6 +24,7 @@ class SimulationSetup {
   struct Options {
     std::string world = "small_room";  // world name or file (WorldLoader)
     std::string sensors;               // sensor YAML; empty: SensorConfig::defaults
+    std::vector<wheelchair_hw::SensorMount> mounts;  // non-empty: these instead of `sensors`
     std::string model;                 // chair model YAML; empty: the default chair
     std::string circuit;               // circuit name or YAML; empty: none (driven from outside)
     std::string noise = "thesis";      // thesis | probabilistic | none
