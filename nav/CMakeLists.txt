@@ -1,4 +1,65 @@
 cmake_minimum_required(VERSION 3.10)
 project(wheelchair_nav)
-find_package(catkin REQUIRED)
-catkin_package()
+
+set(CMAKE_CXX_STANDARD 17)
+set(CMAKE_CXX_STANDARD_REQUIRED ON)
+add_compile_options(-Wall -Wextra)
+
+# The core sees only wheelchair_hw; wheelchair_sim is for the tests and tools
+# that drive the simulated chair. The ROS skin adds its components below.
+find_package(catkin REQUIRED COMPONENTS wheelchair_hw wheelchair_sim)
+
+catkin_package(
+  INCLUDE_DIRS include
+  LIBRARIES wheelchair_nav_core wheelchair_nav_ompl
+  CATKIN_DEPENDS wheelchair_hw
+)
+
+# --- core (ROS-free: costmap, grid planner, frontier search) ---
+include_directories(include ${wheelchair_hw_INCLUDE_DIRS})
+file(GLOB NAV_CORE_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/src/*.cpp)
+add_library(wheelchair_nav_core ${NAV_CORE_SOURCES})
+target_link_libraries(wheelchair_nav_core ${wheelchair_hw_LIBRARIES})
+
+add_executable(nav_core_bench tools/nav_core_bench_main.cpp)
+target_link_libraries(nav_core_bench wheelchair_nav_core)
+
+install(TARGETS wheelchair_nav_core nav_core_bench
+  ARCHIVE DESTINATION ${CATKIN_PACKAGE_LIB_DESTINATION}
+  LIBRARY DESTINATION ${CATKIN_PACKAGE_LIB_DESTINATION}
+  RUNTIME DESTINATION ${CATKIN_PACKAGE_BIN_DESTINATION})
+install(DIRECTORY include/${PROJECT_NAME}/ DESTINATION ${CATKIN_PACKAGE_INCLUDE_DESTINATION})
+
+if(CATKIN_ENABLE_TESTING)
+  catkin_add_gtest(test_costmap test/test_costmap.cpp)
+  target_link_libraries(test_costmap wheelchair_nav_core gtest_main)
+  catkin_add_gtest(test_grid_planner test/test_grid_planner.cpp)
+  target_link_libraries(test_grid_planner wheelchair_nav_core gtest_main)
+  catkin_add_gtest(test_frontier_search test/test_frontier_search.cpp)
+  target_link_libraries(test_frontier_search wheelchair_nav_core gtest_main)
+  # The controller drives the simulated chair (wheelchair_sim's lockstep core).
+  catkin_add_gtest(test_pure_pursuit_controller test/test_pure_pursuit_controller.cpp)
+  target_include_directories(test_pure_pursuit_controller PRIVATE ${wheelchair_sim_INCLUDE_DIRS})
+  target_link_libraries(test_pure_pursuit_controller wheelchair_nav_core wheelchair_sim_core gtest_main)
+endif()
+# --- end of core ---
+
+# --- OMPL global planner. OMPL's pkg-config flags carry -std=c++14, which would
+# override C++17: its CMake config gives only include dirs and libraries. ---
+find_package(ompl REQUIRED)
+add_library(wheelchair_nav_ompl src/ompl/ompl_planner.cpp)
+target_include_directories(wheelchair_nav_ompl SYSTEM PUBLIC ${OMPL_INCLUDE_DIRS})
+target_link_libraries(wheelchair_nav_ompl wheelchair_nav_core ${OMPL_LIBRARIES})
+# Random start/goal pairs in a world (default Intel): every planner's share solved and times.
+add_executable(planner_bench tools/planner_bench_main.cpp)
+target_include_directories(planner_bench PRIVATE ${wheelchair_sim_INCLUDE_DIRS})
+target_link_libraries(planner_bench wheelchair_nav_ompl wheelchair_sim_core)
+install(TARGETS wheelchair_nav_ompl planner_bench
+  RUNTIME DESTINATION ${CATKIN_PACKAGE_BIN_DESTINATION}
+  ARCHIVE DESTINATION ${CATKIN_PACKAGE_LIB_DESTINATION}
+  LIBRARY DESTINATION ${CATKIN_PACKAGE_LIB_DESTINATION})
+if(CATKIN_ENABLE_TESTING)
+  catkin_add_gtest(test_ompl_planner test/test_ompl_planner.cpp)
+  target_link_libraries(test_ompl_planner wheelchair_nav_ompl gtest_main)
+endif()
+# --- end of OMPL planner ---

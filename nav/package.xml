@@ -6,4 +6,6 @@
   <maintainer email="dev@wheelchair.local">wheelchair developers</maintainer>
   <license>BSD-3-Clause</license>
   <buildtool_depend>catkin</buildtool_depend>
+  <depend>wheelchair_hw</depend>
+  <depend>wheelchair_sim</depend>
 </package>

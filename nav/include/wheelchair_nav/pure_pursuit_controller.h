@@ -1,0 +1,85 @@
+#pragma once
+
+#include <string>
+#include <vector>
+
+#include "wheelchair_hw/pose2d.h"
+#include "wheelchair_hw/velocity_command.h"
+#include "wheelchair_hw/wheelchair_model.h"
+#include "wheelchair_nav/costmap.h"
+
+namespace wheelchair_nav {
+
+// Regulated pure pursuit (as nav2's controller does it): steer for a point a
+// lookahead ahead on the path, slow down in curves, near obstacles and near
+// the goal, turn on the spot when the path points away, stop in front of a
+// collision the live costmap shows on the arc ahead. Honours the chair's
+// velocity and acceleration limits.
+class PurePursuitController {
+ public:
+  struct Options {
+    double desired_linear_velocity = 0.4;   // m/s
+    double max_angular_velocity = 0.3;      // rad/s
+    double max_linear_acceleration = 0.5;   // m/s^2
+    double max_angular_acceleration = 1.0;  // rad/s^2
+    double lookahead_time_s = 1.5;          // lookahead = speed * this, clamped:
+    double min_lookahead_m = 0.4;
+    double max_lookahead_m = 1.0;
+    // Curvature regulation: below this turning radius the speed scales down.
+    double regulated_min_radius_m = 0.9;
+    // Proximity regulation: costs above this (0..252) at the chair slow it,
+    // down to proximity_min_scale at the inscribed cost.
+    int proximity_cost = 160;
+    double proximity_min_scale = 0.4;
+    // Approach regulation: within this distance of the goal the speed scales
+    // with the distance, not below min_approach_velocity.
+    double approach_distance_m = 0.8;
+    double min_approach_velocity = 0.05;
+    // Turn on the spot when the lookahead point is further off the heading.
+    double rotate_to_heading_angle = 0.8;  // rad
+    double xy_goal_tolerance = 0.2;        // m
+    double yaw_goal_tolerance = 0.25;      // rad
+    // The arc of the command is checked this far ahead (s) with the footprint.
+    double collision_horizon_s = 1.5;
+
+    static Options fromModel(const wheelchair_hw::WheelchairModel& model);
+  };
+
+  enum class Status { kFollowing, kRotatingToGoal, kGoalReached, kBlocked, kNoPath };
+
+  struct Output {
+    wheelchair_hw::VelocityCommand command;
+    Status status = Status::kNoPath;
+    std::string reason;  // with kBlocked and kNoPath
+    double distance_to_goal = 0.0;
+  };
+
+  // Throws std::invalid_argument naming a bad option.
+  PurePursuitController() : PurePursuitController(Options()) {}
+  explicit PurePursuitController(Options options);
+
+  // A new path (map frame); the last pose is the goal. Resets the progress along it.
+  void setPath(std::vector<wheelchair_hw::Pose2D> path);
+  const std::vector<wheelchair_hw::Pose2D>& path() const { return path_; }
+  void clear();
+
+  // One control step: the pose in the map frame, the velocity the chair is
+  // doing and the step length. The costmap (with the live scans) may be null.
+  Output compute(const wheelchair_hw::Pose2D& pose, const wheelchair_hw::VelocityCommand& current, double dt,
+                 const Costmap* costmap);
+
+  const Options& options() const { return options_; }
+
+ private:
+  wheelchair_hw::VelocityCommand limitAcceleration(const wheelchair_hw::VelocityCommand& wanted,
+                                                   const wheelchair_hw::VelocityCommand& current, double dt) const;
+  bool arcCollides(const wheelchair_hw::Pose2D& pose, const wheelchair_hw::VelocityCommand& v,
+                   const Costmap& costmap) const;
+
+  Options options_;
+  std::vector<wheelchair_hw::Pose2D> path_;
+  std::size_t progress_ = 0;  // index of the path pose nearest the chair, never moving back
+  bool rotating_to_goal_ = false;
+};
+
+}  // namespace wheelchair_nav

@@ -1,0 +1,256 @@
+#include "wheelchair_nav/ompl_planner.h"
+
+#include "wheelchair_nav/grid_planner.h"
+
+#include <ompl/base/PlannerTerminationCondition.h>
+#include <ompl/base/objectives/PathLengthOptimizationObjective.h>
+#include <ompl/base/spaces/DubinsStateSpace.h>
+#include <ompl/base/spaces/ReedsSheppStateSpace.h>
+#include <ompl/base/spaces/SE2StateSpace.h>
+#include <ompl/geometric/SimpleSetup.h>
+#include <ompl/geometric/planners/prm/PRMstar.h>
+#include <ompl/geometric/planners/rrt/InformedRRTstar.h>
+#include <ompl/geometric/planners/rrt/RRTstar.h>
+#include <ompl/util/Console.h>
+
+#include <chrono>
+#include <cmath>
+#include <memory>
+#include <mutex>
+#include <stdexcept>
+
+namespace wheelchair_nav {
+
+namespace ob = ompl::base;
+namespace og = ompl::geometric;
+using wheelchair_hw::Pose2D;
+
+namespace {
+
+double now() {
+  return std::chrono::duration<double>(std::chrono::steady_clock::now().time_since_epoch()).count();
+}
+
+bool finite(const Pose2D& p) { return std::isfinite(p.x) && std::isfinite(p.y) && std::isfinite(p.theta); }
+
+// SE(2) with a weighted rotation: OMPL's default weighs a radian like a metre.
+std::shared_ptr<ob::SE2StateSpace> makeSpace(const OmplPlanner::Options& o) {
+  switch (o.space) {
+    case OmplPlanner::Space::kReedsShepp:
+      return std::make_shared<ob::ReedsSheppStateSpace>(o.turning_radius);
+    case OmplPlanner::Space::kDubins:
+      return std::make_shared<ob::DubinsStateSpace>(o.turning_radius);
+    case OmplPlanner::Space::kSE2:
+    default: {
+      auto space = std::make_shared<ob::SE2StateSpace>();
+      space->setSubspaceWeight(1, o.rotation_weight_m);
+      return space;
+    }
+  }
+}
+
+// Draws most samples near a guide path (the grid planner's), the rest
+// uniformly: narrow doors and long corridors need far fewer samples.
+class GuidedSampler : public ob::StateSampler {
+ public:
+  GuidedSampler(const ob::StateSpace* space, const std::vector<Pose2D>& guide, double bias, double sigma)
+      : ob::StateSampler(space), uniform_(space->allocDefaultStateSampler()), guide_(guide), bias_(bias), sigma_(sigma) {}
+
+  void sampleUniform(ob::State* state) override {
+    if (guide_.empty() || rng_.uniform01() >= bias_) {
+      uniform_->sampleUniform(state);
+      return;
+    }
+    const Pose2D& p = guide_[static_cast<std::size_t>(rng_.uniformInt(0, static_cast<int>(guide_.size()) - 1))];
+    auto* se2 = state->as<ob::SE2StateSpace::StateType>();
+    se2->setXY(p.x + rng_.gaussian(0.0, sigma_), p.y + rng_.gaussian(0.0, sigma_));
+    // Along the path either way, or any heading.
+    const double u = rng_.uniform01();
+    const double yaw = u < 0.4 ? p.theta : u < 0.6 ? p.theta + M_PI : rng_.uniformReal(-M_PI, M_PI);
+    se2->setYaw(wheelchair_hw::normalizeAngle(yaw + rng_.gaussian(0.0, 0.3)));
+    space_->enforceBounds(state);
+  }
+  void sampleUniformNear(ob::State* state, const ob::State* near, double distance) override {
+    uniform_->sampleUniformNear(state, near, distance);
+  }
+  void sampleGaussian(ob::State* state, const ob::State* mean, double stddev) override {
+    uniform_->sampleGaussian(state, mean, stddev);
+  }
+
+ private:
+  ob::StateSamplerPtr uniform_;
+  std::vector<Pose2D> guide_;
+  double bias_, sigma_;
+};
+
+void quietOmpl() {
+  static std::once_flag once;
+  std::call_once(once, [] { ompl::msg::setLogLevel(ompl::msg::LOG_WARN); });
+}
+
+}  // namespace
+
+OmplPlanner::OmplPlanner(Options options) : options_(options) {
+  const Options& o = options_;
+  if (!(o.time_limit_s > 0.0)) throw std::invalid_argument("OmplPlanner: time_limit_s must be > 0");
+  if (!(o.refine_time_s >= 0.0)) throw std::invalid_argument("OmplPlanner: refine_time_s must be >= 0");
+  if (!(o.turning_radius > 0.0)) throw std::invalid_argument("OmplPlanner: turning_radius must be > 0");
+  if (!(o.range_m >= 0.0)) throw std::invalid_argument("OmplPlanner: range_m must be >= 0");
+  if (!(o.waypoint_spacing_m > 0.0)) throw std::invalid_argument("OmplPlanner: waypoint_spacing_m must be > 0");
+  if (!(o.rotation_weight_m > 0.0)) throw std::invalid_argument("OmplPlanner: rotation_weight_m must be > 0");
+  if (!(o.guide_bias >= 0.0 && o.guide_bias <= 1.0)) throw std::invalid_argument("OmplPlanner: guide_bias must be in [0, 1]");
+  if (!(o.guide_sigma_m > 0.0)) throw std::invalid_argument("OmplPlanner: guide_sigma_m must be > 0");
+  if (o.centre_cost_limit < 0 || o.centre_cost_limit > 255) {
+    throw std::invalid_argument("OmplPlanner: centre_cost_limit must be in [0, 255]");
+  }
+  quietOmpl();
+}
+
+OmplPlanner::Algorithm OmplPlanner::algorithmByName(const std::string& name) {
+  if (name == "rrt_star") return Algorithm::kRrtStar;
+  if (name == "informed_rrt_star") return Algorithm::kInformedRrtStar;
+  if (name == "prm_star") return Algorithm::kPrmStar;
+  throw std::invalid_argument("unknown planner '" + name + "' (rrt_star, informed_rrt_star, prm_star)");
+}
+
+OmplPlanner::Space OmplPlanner::spaceByName(const std::string& name) {
+  if (name == "se2") return Space::kSE2;
+  if (name == "reeds_shepp") return Space::kReedsShepp;
+  if (name == "dubins") return Space::kDubins;
+  throw std::invalid_argument("unknown state space '" + name + "' (se2, reeds_shepp, dubins)");
+}
+
+OmplPlanner::Result OmplPlanner::plan(const Costmap& costmap, const Pose2D& start, const Pose2D& goal) const {
+  const double t0 = now();
+  Result r;
+  const Options& o = options_;
+  auto fail = [&](const std::string& why) {
+    r.reason = why;
+    r.time_s = now() - t0;
+    return r;
+  };
+  int cx = 0, cy = 0;
+  if (!finite(start)) return fail("start pose is not finite");
+  if (!finite(goal)) return fail("goal pose is not finite");
+  if (!costmap.worldToCell(start.x, start.y, cx, cy)) return fail("start is outside the map");
+  if (!costmap.worldToCell(goal.x, goal.y, cx, cy)) return fail("goal is outside the map");
+  if (costmap.footprintInCollision(start)) return fail("start is in collision (the footprint touches an obstacle)");
+  if (costmap.footprintInCollision(goal)) return fail("goal is in an obstacle (the footprint does not fit there)");
+
+  auto valid = [&costmap, &o](double x, double y, double yaw) {
+    if (costmap.footprintInCollision({x, y, yaw})) return false;
+    const uint8_t c = costmap.costAt(x, y);
+    if (c == Costmap::kUnknown) return o.allow_unknown;
+    return o.centre_cost_limit == 0 || c < o.centre_cost_limit;
+  };
+  if (!valid(goal.x, goal.y, goal.theta)) return fail("goal is in unknown space or too close to obstacles");
+
+  // The grid planner first (milliseconds): it settles unreachable goals at
+  // once and gives the guide path for the sampler.
+  std::vector<Pose2D> guide;
+  if (o.guide_bias > 0.0) {
+    GridPlanner::Options go;
+    go.allow_unknown = o.allow_unknown;
+    const GridPlanner::Result grid = GridPlanner(go).plan(costmap, start, goal);
+    if (!grid.ok && grid.reason.find("no path") != std::string::npos) return fail(grid.reason);
+    if (grid.ok) guide = grid.path;
+  }
+
+  auto space = makeSpace(o);
+  if (!guide.empty()) {
+    const double bias = o.guide_bias, sigma = o.guide_sigma_m;
+    space->setStateSamplerAllocator([guide, bias, sigma](const ob::StateSpace* sp) {
+      return std::make_shared<GuidedSampler>(sp, guide, bias, sigma);
+    });
+  }
+  ob::RealVectorBounds bounds(2);
+  bounds.setLow(0, costmap.originX());
+  bounds.setHigh(0, costmap.originX() + costmap.width() * costmap.resolution());
+  bounds.setLow(1, costmap.originY());
+  bounds.setHigh(1, costmap.originY() + costmap.height() * costmap.resolution());
+  space->setBounds(bounds);
+
+  og::SimpleSetup setup(space);
+  setup.setStateValidityChecker([&valid](const ob::State* s) {
+    const auto* se2 = s->as<ob::SE2StateSpace::StateType>();
+    return valid(se2->getX(), se2->getY(), se2->getYaw());
+  });
+  // Motions are checked every half cell.
+  const double extent = space->getMaximumExtent();
+  setup.getSpaceInformation()->setStateValidityCheckingResolution(0.5 * costmap.resolution() / extent);
+
+  ob::ScopedState<ob::SE2StateSpace> s(space), g(space);
+  s->setXY(start.x, start.y);
+  s->setYaw(start.theta);
+  g->setXY(goal.x, goal.y);
+  g->setYaw(goal.theta);
+  setup.setStartAndGoalStates(s, g);
+  const ob::SpaceInformationPtr& si = setup.getSpaceInformation();
+  setup.getProblemDefinition()->setOptimizationObjective(std::make_shared<ob::PathLengthOptimizationObjective>(si));
+
+  // Informed sampling needs a metric space: on Reeds-Shepp and Dubins curves it is plain RRT*.
+  Algorithm algorithm = o.algorithm;
+  if (algorithm == Algorithm::kInformedRrtStar && o.space != Space::kSE2) algorithm = Algorithm::kRrtStar;
+  switch (algorithm) {
+    case Algorithm::kRrtStar: {
+      auto p = std::make_shared<og::RRTstar>(si);
+      if (o.range_m > 0.0) p->setRange(o.range_m);
+      setup.setPlanner(p);
+      break;
+    }
+    case Algorithm::kInformedRrtStar: {
+      auto p = std::make_shared<og::InformedRRTstar>(si);
+      if (o.range_m > 0.0) p->setRange(o.range_m);
+      setup.setPlanner(p);
+      break;
+    }
+    case Algorithm::kPrmStar:
+      setup.setPlanner(std::make_shared<og::PRMstar>(si));
+      break;
+  }
+  setup.setup();
+
+  // Stops at the limit, or refine_time_s after the first exact solution; a
+  // fifth of the limit is kept for the simplifier.
+  const double search_end = t0 + (o.simplify ? 0.8 : 1.0) * o.time_limit_s;
+  const ob::ProblemDefinitionPtr pdef = setup.getProblemDefinition();
+  double first = -1.0;
+  // RRT* reports its solutions through this callback (it adds them to the
+  // problem only when it returns); PRM* adds them as it goes.
+  pdef->setIntermediateSolutionCallback(
+      [&first](const ob::Planner*, const std::vector<const ob::State*>&, const ob::Cost&) {
+        if (first < 0.0) first = now();
+      });
+  ob::PlannerTerminationCondition stop([&] {
+    const double t = now();
+    if (t >= search_end) return true;
+    if (first < 0.0 && pdef->hasExactSolution()) first = t;
+    return first >= 0.0 && t - first >= o.refine_time_s;
+  });
+  const ob::PlannerStatus status = setup.solve(stop);
+  if (first < 0.0 && pdef->hasExactSolution()) first = now();
+  if (status != ob::PlannerStatus::EXACT_SOLUTION) {
+    return fail(status == ob::PlannerStatus::APPROXIMATE_SOLUTION || status == ob::PlannerStatus::TIMEOUT
+                    ? "no path found within " + std::to_string(o.time_limit_s) + " s (goal unreachable or too hard)"
+                    : std::string("planner failed: ") + status.asString());
+  }
+  r.first_solution_s = first - t0;
+  if (o.simplify) setup.simplifySolution(std::max(0.0, t0 + o.time_limit_s - now()));
+  og::PathGeometric path = setup.getSolutionPath();
+  const double length = path.length();
+  const unsigned n = static_cast<unsigned>(std::ceil(length / o.waypoint_spacing_m)) + 1;
+  path.interpolate(std::max(2u, n));
+  r.path.reserve(path.getStateCount());
+  for (std::size_t i = 0; i < path.getStateCount(); ++i) {
+    const auto* se2 = path.getState(i)->as<ob::SE2StateSpace::StateType>();
+    r.path.push_back({se2->getX(), se2->getY(), wheelchair_hw::normalizeAngle(se2->getYaw())});
+  }
+  for (std::size_t i = 1; i < r.path.size(); ++i) {
+    r.length_m += std::hypot(r.path[i].x - r.path[i - 1].x, r.path[i].y - r.path[i - 1].y);
+  }
+  r.ok = true;
+  r.time_s = now() - t0;
+  return r;
+}
+
+}  // namespace wheelchair_nav

@@ -1,0 +1,190 @@
+#include "wheelchair_nav/pure_pursuit_controller.h"
+
+#include <algorithm>
+#include <cmath>
+#include <stdexcept>
+
+namespace wheelchair_nav {
+
+using wheelchair_hw::Pose2D;
+using wheelchair_hw::VelocityCommand;
+
+namespace {
+
+double clamp(double v, double lo, double hi) { return std::max(lo, std::min(hi, v)); }
+
+bool finite(const Pose2D& p) { return std::isfinite(p.x) && std::isfinite(p.y) && std::isfinite(p.theta); }
+
+}  // namespace
+
+PurePursuitController::Options PurePursuitController::Options::fromModel(const wheelchair_hw::WheelchairModel& m) {
+  Options o;
+  o.desired_linear_velocity = m.max_linear_velocity;
+  o.max_angular_velocity = m.max_angular_velocity;
+  o.max_linear_acceleration = m.max_linear_acceleration;
+  o.max_angular_acceleration = m.max_angular_acceleration;
+  return o;
+}
+
+PurePursuitController::PurePursuitController(Options options) : options_(options) {
+  const Options& o = options_;
+  auto positive = [](double v, const char* name) {
+    if (!(v > 0.0) || !std::isfinite(v)) throw std::invalid_argument(std::string("PurePursuitController: ") + name + " must be > 0");
+  };
+  positive(o.desired_linear_velocity, "desired_linear_velocity");
+  positive(o.max_angular_velocity, "max_angular_velocity");
+  positive(o.max_linear_acceleration, "max_linear_acceleration");
+  positive(o.max_angular_acceleration, "max_angular_acceleration");
+  positive(o.lookahead_time_s, "lookahead_time_s");
+  positive(o.min_lookahead_m, "min_lookahead_m");
+  positive(o.regulated_min_radius_m, "regulated_min_radius_m");
+  positive(o.xy_goal_tolerance, "xy_goal_tolerance");
+  positive(o.yaw_goal_tolerance, "yaw_goal_tolerance");
+  if (o.max_lookahead_m < o.min_lookahead_m) throw std::invalid_argument("PurePursuitController: max_lookahead_m < min_lookahead_m");
+  if (o.proximity_cost < 0 || o.proximity_cost >= Costmap::kInscribed) {
+    throw std::invalid_argument("PurePursuitController: proximity_cost must be in [0, 252]");
+  }
+  if (!(o.proximity_min_scale > 0.0 && o.proximity_min_scale <= 1.0)) {
+    throw std::invalid_argument("PurePursuitController: proximity_min_scale must be in (0, 1]");
+  }
+  if (!(o.collision_horizon_s >= 0.0)) throw std::invalid_argument("PurePursuitController: collision_horizon_s must be >= 0");
+}
+
+void PurePursuitController::setPath(std::vector<Pose2D> path) {
+  path_ = std::move(path);
+  progress_ = 0;
+  rotating_to_goal_ = false;
+}
+
+void PurePursuitController::clear() { setPath({}); }
+
+VelocityCommand PurePursuitController::limitAcceleration(const VelocityCommand& wanted, const VelocityCommand& current,
+                                                         double dt) const {
+  const double dv = options_.max_linear_acceleration * dt;
+  const double dw = options_.max_angular_acceleration * dt;
+  VelocityCommand v;
+  v.linear = clamp(wanted.linear, current.linear - dv, current.linear + dv);
+  v.angular = clamp(wanted.angular, current.angular - dw, current.angular + dw);
+  return v;
+}
+
+bool PurePursuitController::arcCollides(const Pose2D& pose, const VelocityCommand& v, const Costmap& costmap) const {
+  const double horizon = options_.collision_horizon_s;
+  if (horizon <= 0.0) return false;
+  // Steps of about a cell along the arc (or a tenth of a radian turning on the spot).
+  const double step_len = std::max(std::fabs(v.linear) * horizon / costmap.resolution(), std::fabs(v.angular) * horizon / 0.1);
+  const int steps = std::max(1, static_cast<int>(std::ceil(step_len)));
+  for (int i = 1; i <= steps; ++i) {
+    const double t = horizon * i / steps;
+    Pose2D p;
+    if (std::fabs(v.angular) < 1e-6) {
+      p = {pose.x + v.linear * t * std::cos(pose.theta), pose.y + v.linear * t * std::sin(pose.theta), pose.theta};
+    } else {
+      const double r = v.linear / v.angular;
+      const double th = pose.theta + v.angular * t;
+      p = {pose.x + r * (std::sin(th) - std::sin(pose.theta)), pose.y - r * (std::cos(th) - std::cos(pose.theta)), th};
+    }
+    if (costmap.footprintInCollision(p)) return true;
+  }
+  return false;
+}
+
+PurePursuitController::Output PurePursuitController::compute(const Pose2D& pose, const VelocityCommand& current,
+                                                             double dt, const Costmap* costmap) {
+  const Options& o = options_;
+  Output out;
+  if (path_.empty()) {
+    out.reason = "no path";
+    return out;
+  }
+  if (!finite(pose) || !(dt > 0.0) || !std::isfinite(dt)) {
+    out.status = Status::kBlocked;
+    out.reason = "bad pose or time step";
+    return out;
+  }
+  const Pose2D& goal = path_.back();
+  out.distance_to_goal = std::hypot(goal.x - pose.x, goal.y - pose.y);
+
+  // At the goal's position: turn to its heading, then done.
+  if (out.distance_to_goal <= o.xy_goal_tolerance || rotating_to_goal_) {
+    rotating_to_goal_ = true;
+    const double yaw_error = wheelchair_hw::normalizeAngle(goal.theta - pose.theta);
+    if (std::fabs(yaw_error) <= o.yaw_goal_tolerance) {
+      out.status = Status::kGoalReached;
+      out.command = limitAcceleration({}, current, dt);
+      return out;
+    }
+    out.status = Status::kRotatingToGoal;
+    // Slow enough to stop within the tolerance: w^2 / (2 a) <= |error|.
+    const double w = std::min(o.max_angular_velocity, std::sqrt(2.0 * o.max_angular_acceleration * std::fabs(yaw_error)));
+    out.command = limitAcceleration({0.0, std::copysign(w, yaw_error)}, current, dt);
+    return out;
+  }
+
+  // Progress: the nearest path pose ahead of the last one (within a window, so
+  // a path crossing itself is not short-cut).
+  std::size_t best = progress_;
+  double best_d = 1e300;
+  const std::size_t window_end = std::min(path_.size(), progress_ + 200);
+  for (std::size_t i = progress_; i < window_end; ++i) {
+    const double d = std::hypot(path_[i].x - pose.x, path_[i].y - pose.y);
+    if (d < best_d) {
+      best_d = d;
+      best = i;
+    }
+  }
+  progress_ = best;
+
+  const double speed = std::max(std::fabs(current.linear), 0.5 * o.desired_linear_velocity);
+  const double lookahead = clamp(speed * o.lookahead_time_s, o.min_lookahead_m, o.max_lookahead_m);
+  std::size_t target = progress_;
+  while (target + 1 < path_.size() &&
+         std::hypot(path_[target].x - pose.x, path_[target].y - pose.y) < lookahead) {
+    ++target;
+  }
+  const Pose2D local = pose.between(path_[target]);
+  const double angle = std::atan2(local.y, local.x);
+
+  VelocityCommand wanted;
+  if (std::fabs(angle) > o.rotate_to_heading_angle) {
+    wanted = {0.0, std::copysign(o.max_angular_velocity, angle)};
+  } else {
+    const double l2 = local.x * local.x + local.y * local.y;
+    const double curvature = l2 > 1e-9 ? 2.0 * local.y / l2 : 0.0;
+    double v = o.desired_linear_velocity;
+    // Curvature regulation.
+    const double radius = std::fabs(curvature) > 1e-9 ? 1.0 / std::fabs(curvature) : 1e9;
+    if (radius < o.regulated_min_radius_m) v *= radius / o.regulated_min_radius_m;
+    // Proximity regulation.
+    if (costmap) {
+      const int c = costmap->costAt(pose.x, pose.y);
+      if (c > o.proximity_cost && c != Costmap::kUnknown) {
+        const double f = std::min(1.0, double(c - o.proximity_cost) / double(Costmap::kInscribed - o.proximity_cost));
+        v *= 1.0 - f * (1.0 - o.proximity_min_scale);
+      }
+    }
+    // Approach regulation.
+    if (out.distance_to_goal < o.approach_distance_m) {
+      v = std::min(v, std::max(o.min_approach_velocity, o.desired_linear_velocity * out.distance_to_goal / o.approach_distance_m));
+    }
+    // The angular limit caps the speed on a curve.
+    double w = v * curvature;
+    if (std::fabs(w) > o.max_angular_velocity) {
+      w = std::copysign(o.max_angular_velocity, w);
+      v = std::fabs(curvature) > 1e-9 ? o.max_angular_velocity / std::fabs(curvature) : v;
+    }
+    wanted = {v, w};
+  }
+
+  out.command = limitAcceleration(wanted, current, dt);
+  if (costmap && arcCollides(pose, out.command, *costmap)) {
+    out.status = Status::kBlocked;
+    out.reason = "obstacle on the path ahead";
+    out.command = limitAcceleration({}, current, dt);
+    return out;
+  }
+  out.status = Status::kFollowing;
+  return out;
+}
+
+}  // namespace wheelchair_nav

@@ -1,0 +1,138 @@
+// The regulated pure pursuit controller driving the simulated chair (the
+// lockstep wheelchair_sim::Simulation, ground truth as the pose) along planned
+// paths: it reaches the goal within the tolerances without touching a wall,
+// keeps the chair's limits, turns on the spot for a path behind it, and stops
+// in front of an obstacle that appears on its path.
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <memory>
+
+#include "wheelchair_hw/occupancy_grid.h"
+#include "wheelchair_nav/grid_planner.h"
+#include "wheelchair_nav/pure_pursuit_controller.h"
+#include "wheelchair_sim/grid_world.h"
+#include "wheelchair_sim/odometry_noise.h"
+#include "wheelchair_sim/simulation.h"
+
+namespace wheelchair_nav {
+namespace {
+
+using wheelchair_hw::OccupancyGrid;
+using wheelchair_hw::Pose2D;
+using wheelchair_hw::VelocityCommand;
+
+// 12 x 8 m with a wall at x = 6 and a 1.4 m door at y = 4.
+OccupancyGrid roomWithDoor() {
+  OccupancyGrid g(240, 160, 0.05, 0.0, 0.0, OccupancyGrid::kFree);
+  for (int x = 0; x < 240; ++x) {
+    for (int y = 0; y < 160; ++y) {
+      const bool border = x < 2 || y < 2 || x >= 238 || y >= 158;
+      const bool wall = x >= 119 && x <= 121 && std::fabs((y + 0.5) * 0.05 - 4.0) >= 0.7;
+      if (border || wall) g.set(x, y, OccupancyGrid::kOccupied);
+    }
+  }
+  return g;
+}
+
+struct DriveResult {
+  bool reached = false;
+  bool blocked = false;
+  double time_s = 0.0;
+  Pose2D end;
+  int collisions = 0;
+  double max_linear = 0.0, max_angular = 0.0, max_linear_accel = 0.0;
+};
+
+// Drives from start along the grid planner's path to goal at 20 Hz, for at most limit_s.
+DriveResult drive(const OccupancyGrid& map, Costmap& costmap, const Pose2D& start, const Pose2D& goal, double limit_s,
+          const std::function<void(double, Costmap&)>& during = {}) {
+  auto world = std::make_shared<wheelchair_sim::GridWorld>("room", map);
+  wheelchair_sim::Simulation::Options so;
+  so.start = start;
+  wheelchair_sim::Simulation sim(world, wheelchair_hw::WheelchairModel(), {}, wheelchair_sim::OdometryNoise::create("none"), so);
+  const GridPlanner::Result plan = GridPlanner().plan(costmap, start, goal);
+  EXPECT_TRUE(plan.ok) << plan.reason;
+  PurePursuitController controller(PurePursuitController::Options::fromModel(wheelchair_hw::WheelchairModel()));
+  controller.setPath(plan.path);
+  DriveResult r;
+  VelocityCommand command, last_velocity;
+  const double dt = 0.05;
+  for (double t = 0.0; t < limit_s; t += dt) {
+    if (during) during(t, costmap);
+    const PurePursuitController::Output out = controller.compute(sim.groundTruth(), sim.velocity(), dt, &costmap);
+    command = out.command;
+    if (out.status == PurePursuitController::Status::kGoalReached) {
+      r.reached = true;
+      r.time_s = t;
+      break;
+    }
+    r.blocked = r.blocked || out.status == PurePursuitController::Status::kBlocked;
+    r.max_linear = std::max(r.max_linear, std::fabs(command.linear));
+    r.max_angular = std::max(r.max_angular, std::fabs(command.angular));
+    for (int i = 0; i < 5; ++i) sim.step(command);
+    r.max_linear_accel = std::max(r.max_linear_accel, std::fabs(sim.velocity().linear - last_velocity.linear) / dt);
+    last_velocity = sim.velocity();
+  }
+  r.end = sim.groundTruth();
+  r.collisions = sim.collisions();
+  return r;
+}
+
+TEST(PurePursuitController, DrivesThroughTheDoorToTheGoal) {
+  const OccupancyGrid map = roomWithDoor();
+  Costmap costmap(map);
+  const Pose2D start{2.0, 2.0, 0.0}, goal{10.0, 6.0, M_PI / 2};
+  const DriveResult r = drive(map, costmap, start, goal, 120.0);
+  ASSERT_TRUE(r.reached) << "ended at " << r.end.x << ", " << r.end.y;
+  EXPECT_EQ(r.collisions, 0);
+  EXPECT_LT(std::hypot(r.end.x - goal.x, r.end.y - goal.y), 0.2 + 0.02);
+  EXPECT_LT(std::fabs(wheelchair_hw::normalizeAngle(r.end.theta - goal.theta)), 0.25 + 0.02);
+  EXPECT_LE(r.max_linear, 0.4 + 1e-9);
+  EXPECT_LE(r.max_angular, 0.3 + 1e-9);
+  EXPECT_LE(r.max_linear_accel, 0.5 + 0.05);
+  // About 10 m of path at up to 0.4 m/s, with turns: well under a minute.
+  EXPECT_LT(r.time_s, 60.0);
+}
+
+TEST(PurePursuitController, TurnsOnTheSpotForAPathBehindIt) {
+  const OccupancyGrid map = roomWithDoor();
+  Costmap costmap(map);
+  const Pose2D start{3.0, 4.0, 0.0}, goal{1.5, 4.0, M_PI};
+  const DriveResult r = drive(map, costmap, start, goal, 60.0);
+  ASSERT_TRUE(r.reached);
+  EXPECT_EQ(r.collisions, 0);
+}
+
+TEST(PurePursuitController, StopsInFrontOfAnObstacleOnThePath) {
+  const OccupancyGrid map = roomWithDoor();
+  Costmap costmap(map);
+  const Pose2D start{1.5, 2.0, 0.0}, goal{5.0, 2.0, 0.0};
+  // After 2 s a person steps in 1.5 m ahead of where the chair then is.
+  const DriveResult r = drive(map, costmap, start, goal, 20.0, [](double t, Costmap& c) {
+    if (std::fabs(t - 2.0) < 1e-6) {
+      std::vector<wheelchair_hw::Point2D> person;
+      for (double y = 1.6; y <= 2.4; y += 0.05) person.push_back({3.3, y});
+      c.markPoints(person);
+    }
+  });
+  EXPECT_FALSE(r.reached);
+  EXPECT_TRUE(r.blocked);
+  EXPECT_EQ(r.collisions, 0);
+  EXPECT_LT(r.end.x + 0.7, 3.3);  // the front of the chair short of the person
+}
+
+TEST(PurePursuitController, NoPathAndBadInput) {
+  PurePursuitController c;
+  EXPECT_EQ(c.compute({0, 0, 0}, {}, 0.05, nullptr).status, PurePursuitController::Status::kNoPath);
+  c.setPath({{0, 0, 0}, {1, 0, 0}});
+  const auto out = c.compute({NAN, 0, 0}, {}, 0.05, nullptr);
+  EXPECT_EQ(out.status, PurePursuitController::Status::kBlocked);
+  EXPECT_EQ(out.command.linear, 0.0);
+  PurePursuitController::Options o;
+  o.max_lookahead_m = 0.1;
+  EXPECT_THROW(PurePursuitController{o}, std::invalid_argument);
+}
+
+}  // namespace
+}  // namespace wheelchair_nav
