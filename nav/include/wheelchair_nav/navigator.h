@@ -1,0 +1,89 @@
+#pragma once
+
+#include <string>
+#include <vector>
+
+#include "wheelchair_hw/pose2d.h"
+#include "wheelchair_hw/velocity_command.h"
+#include "wheelchair_nav/costmap.h"
+#include "wheelchair_nav/grid_planner.h"
+#include "wheelchair_nav/ompl_planner.h"
+#include "wheelchair_nav/pure_pursuit_controller.h"
+
+namespace wheelchair_nav {
+
+// One goal at a time, as move_base does it: plan (OMPL, or the grid planner),
+// follow with the controller, replan now and then and when blocked; when no
+// progress is made, recover by turning on the spot (at most max_recoveries
+// times), then abort with the reason. A stale pose stops the chair.
+class Navigator {
+ public:
+  enum class State { kIdle, kFollowing, kRecovering, kSucceeded, kAborted };
+
+  struct Options {
+    PurePursuitController::Options controller;
+    OmplPlanner::Options planner;
+    bool use_grid_planner = false;  // the grid A* instead of OMPL
+    GridPlanner::Options grid;
+    double replan_interval_s = 5.0;
+    double blocked_replan_s = 1.0;    // blocked this long: replan
+    double progress_timeout_s = 15.0; // no progress_distance_m in this long: recover
+    double progress_distance_m = 0.1;
+    int max_recoveries = 2;
+    double recovery_angle = 2.0 * M_PI;  // turned on the spot per recovery (rad)
+    double stale_pose_s = 0.5;           // an older pose stops the chair
+  };
+
+  struct Output {
+    wheelchair_hw::VelocityCommand command;
+    State state = State::kIdle;
+    std::string reason;  // with kAborted (and a stale pose)
+  };
+
+  // Throws std::invalid_argument naming a bad option.
+  Navigator() : Navigator(Options()) {}
+  explicit Navigator(Options options);
+
+  // Plans to `goal`; false with a reason (goal in an obstacle, off the map,
+  // unreachable, ...) and the state stays or becomes kAborted.
+  bool setGoal(const wheelchair_hw::Pose2D& goal, const wheelchair_hw::Pose2D& pose, double now,
+               const Costmap& costmap, std::string& reason);
+  void cancel();
+
+  // One control step. pose_stamp: when the pose was measured (same clock as now).
+  Output update(const wheelchair_hw::Pose2D& pose, double pose_stamp, const wheelchair_hw::VelocityCommand& velocity,
+                double now, double dt, const Costmap& costmap);
+
+  State state() const { return state_; }
+  const std::string& reason() const { return reason_; }
+  int recoveries() const { return recoveries_; }
+  const std::vector<wheelchair_hw::Pose2D>& path() const { return controller_.path(); }
+  const wheelchair_hw::Pose2D& goal() const { return goal_; }
+  const Options& options() const { return options_; }
+  static const char* stateName(State s);
+
+ private:
+  bool plan(const wheelchair_hw::Pose2D& pose, double now, const Costmap& costmap, std::string& reason);
+  Output abort(const std::string& why, const wheelchair_hw::VelocityCommand& velocity, double dt);
+  Output startRecovery(const wheelchair_hw::Pose2D& pose, double now, const wheelchair_hw::VelocityCommand& velocity,
+                       double dt, const Costmap& costmap, const std::string& why);
+  wheelchair_hw::VelocityCommand brake(const wheelchair_hw::VelocityCommand& velocity, double dt) const;
+
+  Options options_;
+  PurePursuitController controller_;
+  OmplPlanner ompl_;
+  GridPlanner grid_;
+  State state_ = State::kIdle;
+  std::string reason_;
+  wheelchair_hw::Pose2D goal_;
+  double last_plan_ = 0.0;
+  double blocked_since_ = -1.0;
+  wheelchair_hw::Pose2D progress_pose_;
+  double progress_time_ = 0.0;
+  int recoveries_ = 0;
+  double recovery_turned_ = 0.0;  // rad turned in this recovery
+  double recovery_last_yaw_ = 0.0;
+  std::string recovery_cause_;
+};
+
+}  // namespace wheelchair_nav

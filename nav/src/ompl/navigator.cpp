@@ -1,0 +1,194 @@
+#include "wheelchair_nav/navigator.h"
+
+#include <algorithm>
+#include <cmath>
+#include <stdexcept>
+
+namespace wheelchair_nav {
+
+using wheelchair_hw::Pose2D;
+using wheelchair_hw::VelocityCommand;
+
+Navigator::Navigator(Options options)
+    : options_(options), controller_(options_.controller), ompl_(options_.planner), grid_(options_.grid) {
+  const Options& o = options_;
+  if (!(o.replan_interval_s > 0.0)) throw std::invalid_argument("Navigator: replan_interval_s must be > 0");
+  if (!(o.blocked_replan_s > 0.0)) throw std::invalid_argument("Navigator: blocked_replan_s must be > 0");
+  if (!(o.progress_timeout_s > 0.0)) throw std::invalid_argument("Navigator: progress_timeout_s must be > 0");
+  if (!(o.progress_distance_m > 0.0)) throw std::invalid_argument("Navigator: progress_distance_m must be > 0");
+  if (o.max_recoveries < 0) throw std::invalid_argument("Navigator: max_recoveries must be >= 0");
+  if (!(o.recovery_angle > 0.0)) throw std::invalid_argument("Navigator: recovery_angle must be > 0");
+  if (!(o.stale_pose_s > 0.0)) throw std::invalid_argument("Navigator: stale_pose_s must be > 0");
+}
+
+const char* Navigator::stateName(State s) {
+  switch (s) {
+    case State::kIdle: return "idle";
+    case State::kFollowing: return "following";
+    case State::kRecovering: return "recovering";
+    case State::kSucceeded: return "succeeded";
+    case State::kAborted: return "aborted";
+  }
+  return "?";
+}
+
+bool Navigator::plan(const Pose2D& pose, double now, const Costmap& costmap, std::string& reason) {
+  last_plan_ = now;
+  if (options_.use_grid_planner) {
+    const GridPlanner::Result r = grid_.plan(costmap, pose, goal_);
+    if (!r.ok) {
+      reason = r.reason;
+      return false;
+    }
+    controller_.setPath(r.path);
+    return true;
+  }
+  const OmplPlanner::Result r = ompl_.plan(costmap, pose, goal_);
+  if (!r.ok) {
+    reason = r.reason;
+    return false;
+  }
+  controller_.setPath(r.path);
+  return true;
+}
+
+bool Navigator::setGoal(const Pose2D& goal, const Pose2D& pose, double now, const Costmap& costmap,
+                        std::string& reason) {
+  goal_ = goal;
+  recoveries_ = 0;
+  blocked_since_ = -1.0;
+  progress_pose_ = pose;
+  progress_time_ = now;
+  if (!plan(pose, now, costmap, reason)) {
+    controller_.clear();
+    state_ = State::kAborted;
+    reason_ = "goal rejected: " + reason;
+    reason = reason_;
+    return false;
+  }
+  state_ = State::kFollowing;
+  reason_.clear();
+  return true;
+}
+
+void Navigator::cancel() {
+  controller_.clear();
+  state_ = State::kIdle;
+  reason_.clear();
+}
+
+VelocityCommand Navigator::brake(const VelocityCommand& v, double dt) const {
+  const auto& c = options_.controller;
+  VelocityCommand out;
+  const double dv = c.max_linear_acceleration * dt, dw = c.max_angular_acceleration * dt;
+  out.linear = v.linear > 0 ? std::max(0.0, v.linear - dv) : std::min(0.0, v.linear + dv);
+  out.angular = v.angular > 0 ? std::max(0.0, v.angular - dw) : std::min(0.0, v.angular + dw);
+  return out;
+}
+
+Navigator::Output Navigator::abort(const std::string& why, const VelocityCommand& velocity, double dt) {
+  controller_.clear();
+  state_ = State::kAborted;
+  reason_ = why;
+  Output out;
+  out.state = state_;
+  out.reason = why;
+  out.command = brake(velocity, dt);
+  return out;
+}
+
+Navigator::Output Navigator::startRecovery(const Pose2D& pose, double now, const VelocityCommand& velocity, double dt,
+                                           const Costmap& costmap, const std::string& why) {
+  if (recoveries_ >= options_.max_recoveries) {
+    return abort("aborted after " + std::to_string(recoveries_) + " recoveries: " + why, velocity, dt);
+  }
+  ++recoveries_;
+  state_ = State::kRecovering;
+  recovery_cause_ = why;
+  recovery_turned_ = 0.0;
+  recovery_last_yaw_ = pose.theta;
+  (void)now;
+  (void)costmap;
+  Output out;
+  out.state = state_;
+  out.reason = why;
+  out.command = brake(velocity, dt);
+  return out;
+}
+
+Navigator::Output Navigator::update(const Pose2D& pose, double pose_stamp, const VelocityCommand& velocity, double now,
+                                    double dt, const Costmap& costmap) {
+  Output out;
+  out.state = state_;
+  if (state_ == State::kIdle || state_ == State::kSucceeded || state_ == State::kAborted) {
+    out.reason = reason_;
+    out.command = brake(velocity, dt);
+    return out;
+  }
+  if (!(now - pose_stamp <= options_.stale_pose_s) || !std::isfinite(pose.x) || !std::isfinite(pose.y)) {
+    out.reason = "pose is stale or invalid: stopped";
+    out.command = {};
+    return out;
+  }
+
+  // Progress watch.
+  if (std::hypot(pose.x - progress_pose_.x, pose.y - progress_pose_.y) >= options_.progress_distance_m) {
+    progress_pose_ = pose;
+    progress_time_ = now;
+  }
+
+  if (state_ == State::kRecovering) {
+    recovery_turned_ += std::fabs(wheelchair_hw::normalizeAngle(pose.theta - recovery_last_yaw_));
+    recovery_last_yaw_ = pose.theta;
+    const double w = options_.controller.max_angular_velocity;
+    const bool turn_blocked = costmap.footprintInCollision({pose.x, pose.y, pose.theta + 0.1});
+    if (recovery_turned_ < options_.recovery_angle && !turn_blocked) {
+      out.command = {0.0, std::min(w, std::fabs(velocity.angular) + options_.controller.max_angular_acceleration * dt)};
+      out.reason = recovery_cause_;
+      return out;
+    }
+    // Turned (or cannot turn): try again from here.
+    std::string why;
+    progress_pose_ = pose;
+    progress_time_ = now;
+    blocked_since_ = -1.0;
+    if (!plan(pose, now, costmap, why)) return startRecovery(pose, now, velocity, dt, costmap, why);
+    state_ = State::kFollowing;
+  }
+
+  if (now - progress_time_ > options_.progress_timeout_s) {
+    return startRecovery(pose, now, velocity, dt, costmap,
+                         "no progress for " + std::to_string(static_cast<int>(options_.progress_timeout_s)) + " s");
+  }
+  if (now - last_plan_ >= options_.replan_interval_s) {
+    std::string why;
+    if (!plan(pose, now, costmap, why)) return startRecovery(pose, now, velocity, dt, costmap, why);
+  }
+
+  PurePursuitController::Output c = controller_.compute(pose, velocity, dt, &costmap);
+  out.command = c.command;
+  switch (c.status) {
+    case PurePursuitController::Status::kGoalReached:
+      state_ = State::kSucceeded;
+      controller_.clear();
+      break;
+    case PurePursuitController::Status::kBlocked:
+      if (blocked_since_ < 0.0) blocked_since_ = now;
+      if (now - blocked_since_ >= options_.blocked_replan_s) {
+        blocked_since_ = -1.0;
+        std::string why;
+        if (!plan(pose, now, costmap, why)) return startRecovery(pose, now, velocity, dt, costmap, why);
+      }
+      out.reason = c.reason;
+      break;
+    case PurePursuitController::Status::kNoPath:
+      return startRecovery(pose, now, velocity, dt, costmap, "the controller has no path");
+    default:
+      blocked_since_ = -1.0;
+      break;
+  }
+  out.state = state_;
+  return out;
+}
+
+}  // namespace wheelchair_nav

@@ -1,0 +1,137 @@
+// The Navigator on the simulated chair: reaches a goal through a door with the
+// OMPL planner (and with the grid planner), rejects goals in walls and behind
+// a closed wall with a reason, recovers at most twice and then aborts when a
+// person blocks the only door for good, and stops on a stale pose.
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <memory>
+
+#include "wheelchair_hw/occupancy_grid.h"
+#include "wheelchair_nav/navigator.h"
+#include "wheelchair_sim/grid_world.h"
+#include "wheelchair_sim/odometry_noise.h"
+#include "wheelchair_sim/simulation.h"
+
+namespace wheelchair_nav {
+namespace {
+
+using wheelchair_hw::OccupancyGrid;
+using wheelchair_hw::Pose2D;
+
+OccupancyGrid room(double door) {
+  OccupancyGrid g(240, 160, 0.05, 0.0, 0.0, OccupancyGrid::kFree);
+  for (int x = 0; x < 240; ++x) {
+    for (int y = 0; y < 160; ++y) {
+      const bool border = x < 2 || y < 2 || x >= 238 || y >= 158;
+      const bool wall = x >= 119 && x <= 121 && std::fabs((y + 0.5) * 0.05 - 4.0) >= 0.5 * door;
+      if (border || wall) g.set(x, y, OccupancyGrid::kOccupied);
+    }
+  }
+  return g;
+}
+
+struct Outcome {
+  Navigator::State state = Navigator::State::kIdle;
+  std::string reason;
+  double time_s = 0.0;
+  Pose2D end;
+  int collisions = 0;
+  int recoveries = 0;
+};
+
+Outcome navigate(const OccupancyGrid& map, Costmap& costmap, Navigator& nav, const Pose2D& start, const Pose2D& goal,
+                 double limit_s, const std::function<void(double, Costmap&)>& during = {}) {
+  auto world = std::make_shared<wheelchair_sim::GridWorld>("room", map);
+  wheelchair_sim::Simulation::Options so;
+  so.start = start;
+  wheelchair_sim::Simulation sim(world, wheelchair_hw::WheelchairModel(), {}, wheelchair_sim::OdometryNoise::create("none"), so);
+  Outcome o;
+  std::string reason;
+  if (!nav.setGoal(goal, start, 0.0, costmap, reason)) {
+    o.state = nav.state();
+    o.reason = reason;
+    return o;
+  }
+  const double dt = 0.05;
+  double t = 0.0;
+  for (; t < limit_s; t += dt) {
+    if (during) during(t, costmap);
+    const Navigator::Output out = nav.update(sim.groundTruth(), t, sim.velocity(), t, dt, costmap);
+    if (out.state == Navigator::State::kSucceeded || out.state == Navigator::State::kAborted) {
+      o.reason = out.reason;
+      break;
+    }
+    for (int i = 0; i < 5; ++i) sim.step(out.command);
+  }
+  o.state = nav.state();
+  o.time_s = t;
+  o.end = sim.groundTruth();
+  o.collisions = sim.collisions();
+  o.recoveries = nav.recoveries();
+  return o;
+}
+
+TEST(Navigator, ReachesAGoalThroughTheDoor) {
+  for (bool grid : {false, true}) {
+    const OccupancyGrid map = room(1.4);
+    Costmap costmap(map);
+    Navigator::Options o;
+    o.use_grid_planner = grid;
+    Navigator nav(o);
+    const Pose2D goal{10.0, 6.0, M_PI / 2};
+    const Outcome r = navigate(map, costmap, nav, {2.0, 2.0, 0.0}, goal, 120.0);
+    EXPECT_EQ(r.state, Navigator::State::kSucceeded) << (grid ? "grid: " : "ompl: ") << r.reason;
+    EXPECT_EQ(r.collisions, 0);
+    EXPECT_LT(std::hypot(r.end.x - goal.x, r.end.y - goal.y), 0.25);
+    EXPECT_EQ(r.recoveries, 0);
+  }
+}
+
+TEST(Navigator, RejectsGoalsInWallsAndBehindAClosedWall) {
+  const OccupancyGrid map = room(0.0);
+  Costmap costmap(map);
+  Navigator nav;
+  std::string reason;
+  EXPECT_FALSE(nav.setGoal({6.0, 4.0, 0.0}, {2.0, 2.0, 0.0}, 0.0, costmap, reason));
+  EXPECT_NE(reason.find("obstacle"), std::string::npos) << reason;
+  EXPECT_EQ(nav.state(), Navigator::State::kAborted);
+  EXPECT_FALSE(nav.setGoal({10.0, 4.0, 0.0}, {2.0, 2.0, 0.0}, 0.0, costmap, reason));
+  EXPECT_NE(reason.find("unreachable"), std::string::npos) << reason;
+  EXPECT_FALSE(nav.setGoal({40.0, 4.0, 0.0}, {2.0, 2.0, 0.0}, 0.0, costmap, reason));
+  EXPECT_NE(reason.find("outside the map"), std::string::npos) << reason;
+}
+
+TEST(Navigator, RecoversTwiceThenAbortsWhenTheDoorStaysBlocked) {
+  const OccupancyGrid map = room(1.4);
+  Costmap costmap(map);
+  Navigator nav;
+  // A person stands in the door from t = 1 s on.
+  const Outcome r = navigate(map, costmap, nav, {2.0, 4.0, 0.0}, {10.0, 4.0, 0.0}, 300.0, [](double t, Costmap& c) {
+    if (std::fabs(t - 1.0) < 1e-6) {
+      std::vector<wheelchair_hw::Point2D> person;
+      for (double y = 3.2; y <= 4.8; y += 0.05) person.push_back({6.0, y});
+      c.markPoints(person);
+    }
+  });
+  EXPECT_EQ(r.state, Navigator::State::kAborted);
+  EXPECT_EQ(r.recoveries, 2);
+  EXPECT_NE(r.reason.find("2 recoveries"), std::string::npos) << r.reason;
+  EXPECT_EQ(r.collisions, 0);
+  EXPECT_LT(r.time_s, 120.0);  // no endless spinning
+}
+
+TEST(Navigator, AStalePoseStopsTheChair) {
+  const OccupancyGrid map = room(1.4);
+  Costmap costmap(map);
+  Navigator nav;
+  std::string reason;
+  ASSERT_TRUE(nav.setGoal({4.0, 2.0, 0.0}, {2.0, 2.0, 0.0}, 0.0, costmap, reason)) << reason;
+  const Navigator::Output out = nav.update({2.0, 2.0, 0.0}, 0.0, {0.3, 0.0}, 2.0, 0.05, costmap);
+  EXPECT_EQ(out.command.linear, 0.0);
+  EXPECT_EQ(out.command.angular, 0.0);
+  EXPECT_NE(out.reason.find("stale"), std::string::npos);
+}
+
+}  // namespace
+}  // namespace wheelchair_nav
