@@ -110,6 +110,17 @@ the decoder needs for the angles) to the subscriber's callback. 200 scans per mo
 kill "$latency_master" 2> /dev/null || true
 wait "$latency_master" 2> /dev/null || true
 
+# Navigation (issue 6): the planners on random pairs in the Intel world, the costmap's speed.
+bench "Global planners in the Intel world (wheelchair_nav planner_bench)" \
+  "the global planner solves >= 95% of random start/goal pairs in the Intel world within 0.5 s each" \
+  "100 random pairs, surely feasible for the footprint (the grid path with the chair facing along it, and the
+turns at its ends, are collision-free). One JSON line per planner: grid A*, Dijkstra, then the OMPL planners." \
+  rosrun wheelchair_nav planner_bench --pairs 100
+bench "Costmap and grid planner speed (wheelchair_nav nav_core_bench)" \
+  "footprint checks fast enough for the OMPL validity checker (>= 100k/s)" \
+  "A synthetic 400 x 400 floor at 0.05 m with the default chair." \
+  rosrun wheelchair_nav nav_core_bench
+
 # The placement optimiser of issue 4: one evaluation's wall time (a process of
 # its own, one core), use case 1 in full on two workers, and every optimiser
 # against Optuna's TPE at 500 evaluations over 5 seeds. BENCH_PLACEMENT=0 skips it.
