@@ -7,11 +7,11 @@ add_compile_options(-Wall -Wextra)
 
 # The core sees only wheelchair_hw; wheelchair_sim is for the tests and tools
 # that drive the simulated chair. The ROS skin adds its components below.
-find_package(catkin REQUIRED COMPONENTS wheelchair_hw wheelchair_sim)
+find_package(catkin REQUIRED COMPONENTS wheelchair_hw wheelchair_sim slam_plugins)
 
 catkin_package(
   INCLUDE_DIRS include
-  LIBRARIES wheelchair_nav_core wheelchair_nav_ompl
+  LIBRARIES wheelchair_nav_core wheelchair_nav_ompl wheelchair_nav_exploration
   CATKIN_DEPENDS wheelchair_hw
 )
 
@@ -47,7 +47,7 @@ endif()
 # --- OMPL global planner and the Navigator on it. OMPL's pkg-config flags carry -std=c++14, which would
 # override C++17: its CMake config gives only include dirs and libraries. ---
 find_package(ompl REQUIRED)
-add_library(wheelchair_nav_ompl src/ompl/ompl_planner.cpp src/ompl/navigator.cpp)
+add_library(wheelchair_nav_ompl src/ompl/ompl_planner.cpp src/ompl/navigator.cpp src/ompl/explorer.cpp)
 target_include_directories(wheelchair_nav_ompl SYSTEM PUBLIC ${OMPL_INCLUDE_DIRS})
 target_link_libraries(wheelchair_nav_ompl wheelchair_nav_core ${OMPL_LIBRARIES})
 # Random start/goal pairs in a world (default Intel): every planner's share solved and times.
@@ -66,3 +66,22 @@ if(CATKIN_ENABLE_TESTING)
   target_link_libraries(test_navigator wheelchair_nav_ompl wheelchair_sim_core gtest_main)
 endif()
 # --- end of OMPL planner ---
+
+# --- exploration of a simulated world in lockstep: simulator + SLAM + navigation ---
+add_library(wheelchair_nav_exploration src/exploration/exploration_run.cpp)
+target_include_directories(wheelchair_nav_exploration PUBLIC ${wheelchair_sim_INCLUDE_DIRS} ${slam_plugins_INCLUDE_DIRS})
+target_link_libraries(wheelchair_nav_exploration wheelchair_nav_ompl wheelchair_sim_core slam_core)
+add_executable(explore tools/explore_main.cpp)
+target_link_libraries(explore wheelchair_nav_exploration)
+install(TARGETS wheelchair_nav_exploration explore
+  RUNTIME DESTINATION ${CATKIN_PACKAGE_BIN_DESTINATION}
+  ARCHIVE DESTINATION ${CATKIN_PACKAGE_LIB_DESTINATION}
+  LIBRARY DESTINATION ${CATKIN_PACKAGE_LIB_DESTINATION})
+if(CATKIN_ENABLE_TESTING)
+  catkin_add_gtest(test_exploration_run test/test_exploration_run.cpp)
+  target_link_libraries(test_exploration_run wheelchair_nav_exploration gtest_main)
+  if(TARGET small_room_worlds)
+    add_dependencies(test_exploration_run small_room_worlds)
+  endif()
+endif()
+# --- end of exploration ---

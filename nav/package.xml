@@ -8,4 +8,5 @@
   <buildtool_depend>catkin</buildtool_depend>
   <depend>wheelchair_hw</depend>
   <depend>wheelchair_sim</depend>
+  <depend>slam_plugins</depend>
 </package>

@@ -1,0 +1,74 @@
+#pragma once
+
+#include <cstdint>
+#include <functional>
+#include <string>
+#include <vector>
+
+#include "slam_plugins/slam_config.h"
+#include "wheelchair_hw/occupancy_grid.h"
+#include "wheelchair_hw/stamped_pose.h"
+#include "wheelchair_nav/explorer.h"
+#include "wheelchair_nav/navigator.h"
+
+namespace wheelchair_nav {
+
+// Frontier exploration of a simulated world in lockstep, in one process and
+// as fast as the CPU allows: the simulator's scans and odometry feed a SLAM
+// backend; its map and pose feed the costmap (with the live scans), the
+// explorer and the navigator, whose commands drive the simulated chair.
+// Everything runs in the SLAM map frame, which starts at the start pose.
+class ExplorationRun {
+ public:
+  struct Options {
+    std::string world = "small_room";  // name or file (wheelchair_sim::WorldLoader)
+    std::string sensors;                // sensor YAML; "" the default front LiDAR
+    std::string noise = "thesis";
+    uint64_t seed = 1;
+    slam_plugins::SlamConfig slam;      // backend and its settings
+    double time_limit_s = 1200.0;       // simulated
+    double control_period_s = 0.1;
+    double map_period_s = 2.0;          // SLAM map -> costmap
+    double coverage_period_s = 10.0;    // coverage samples
+    Navigator::Options navigator;
+    Explorer::Options explorer;
+    Costmap::Options costmap;
+    std::function<void(double, const std::string&)> log;  // events (goals, aborts), when set
+    Options();
+  };
+
+  struct CoverageSample {
+    double t = 0.0;      // simulated s
+    double share = 0.0;  // of the reachable free area, mapped free
+  };
+
+  struct Result {
+    std::string world_file;
+    std::string finish;  // "no frontier left", "time limit", ...
+    double sim_s = 0.0;
+    double wall_s = 0.0;
+    double coverage = 0.0;           // at the end
+    double time_to_95_s = -1.0;      // first sample >= 95%; -1: never
+    std::vector<CoverageSample> coverage_curve;
+    int goals = 0, goals_reached = 0, goals_aborted = 0, collisions = 0;
+    std::size_t reachable_cells = 0;
+    wheelchair_hw::OccupancyGrid map;  // SLAM's, at the end
+    std::vector<wheelchair_hw::StampedPose> slam_online, truth, odometry;  // in the SLAM map frame
+  };
+
+  explicit ExplorationRun(Options options) : options_(std::move(options)) {}
+  // Throws wheelchair_hw::ConfigError (world, sensors, SLAM settings).
+  Result run() const;
+
+  // The free cells of `world` 8-connected to `start` (the reachable free area).
+  static std::vector<uint8_t> reachableFree(const wheelchair_hw::OccupancyGrid& world, const wheelchair_hw::Pose2D& start);
+  // Share of the reachable cells that `map` (whose frame sits at `map_in_world`) shows as known free.
+  static double coverage(const wheelchair_hw::OccupancyGrid& world, const std::vector<uint8_t>& reachable,
+                         std::size_t reachable_count, const wheelchair_hw::OccupancyGrid& map,
+                         const wheelchair_hw::Pose2D& map_in_world);
+
+ private:
+  Options options_;
+};
+
+}  // namespace wheelchair_nav

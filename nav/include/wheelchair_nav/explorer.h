@@ -1,0 +1,76 @@
+#pragma once
+
+#include <string>
+
+#include "wheelchair_hw/occupancy_grid.h"
+#include "wheelchair_hw/pose2d.h"
+#include "wheelchair_nav/costmap.h"
+#include "wheelchair_nav/frontier_blacklist.h"
+#include "wheelchair_nav/frontier_search.h"
+#include "wheelchair_nav/navigator.h"
+
+namespace wheelchair_nav {
+
+// Frontier exploration as explore_lite does it: every few seconds the best
+// frontier of the SLAM map (potential_scale * distance - gain_scale * size)
+// that is not blacklisted becomes the goal; a goal the navigator aborts, or
+// one not approached for progress_timeout_s, is blacklisted, and so is a
+// reached one (should its frontier remain, going there again would not help). Done when no
+// frontier is left (or at the time limit). The goal is a pose the footprint
+// fits in, backed off from the frontier into known free space, facing it.
+class Explorer {
+ public:
+  struct Options {
+    FrontierSearch::Options frontiers;
+    FrontierBlacklist::Options blacklist;
+    double progress_timeout_s = 30.0;
+    double progress_distance_m = 0.1;  // approaching by this much counts as progress
+    double reselect_interval_s = 3.0;
+    double same_goal_m = 0.5;          // a new best frontier this close to the old one keeps the goal
+    double time_limit_s = 0.0;         // 0: none
+    double max_backoff_m = 2.0;        // how far a goal may sit from its frontier
+  };
+
+  struct Decision {
+    enum class Kind { kKeep, kNewGoal, kDone };
+    Kind kind = Kind::kKeep;
+    wheelchair_hw::Pose2D goal;
+    std::string reason;  // with kDone, and why a goal was dropped
+    std::size_t frontiers = 0;
+  };
+
+  // Throws std::invalid_argument naming a bad option.
+  Explorer() : Explorer(Options()) {}
+  explicit Explorer(Options options);
+
+  // Call every control step; `navigator` is the state of the goal last given.
+  Decision update(const wheelchair_hw::OccupancyGrid& map, const Costmap& costmap, const wheelchair_hw::Pose2D& pose,
+                  double now, Navigator::State navigator);
+
+  const FrontierBlacklist& blacklist() const { return blacklist_; }
+  bool done() const { return done_; }
+  const Options& options() const { return options_; }
+
+  // The goal for a frontier: false when no pose near it fits the footprint.
+  bool goalFor(const FrontierSearch::Frontier& frontier, const Costmap& costmap, const wheelchair_hw::Pose2D& robot,
+               wheelchair_hw::Pose2D& goal) const;
+
+ private:
+  void dropGoal(const std::string& why);
+
+  Options options_;
+  FrontierSearch search_;
+  FrontierBlacklist blacklist_;
+  bool started_ = false;
+  double start_time_ = 0.0;
+  double last_select_ = -1e300;
+  bool has_goal_ = false;
+  wheelchair_hw::Point2D target_;  // the frontier point aimed at (blacklisted on failure)
+  wheelchair_hw::Pose2D goal_;
+  double best_distance_ = 0.0;
+  double last_progress_ = 0.0;
+  bool done_ = false;
+  std::string last_drop_;
+};
+
+}  // namespace wheelchair_nav

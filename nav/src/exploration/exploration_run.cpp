@@ -1,0 +1,231 @@
+#include "wheelchair_nav/exploration_run.h"
+
+#include <chrono>
+#include <cstdio>
+#include <cmath>
+#include <deque>
+#include <memory>
+
+#include "slam_plugins/backend_registry.h"
+#include "wheelchair_sim/simulation_setup.h"
+
+namespace wheelchair_nav {
+
+using wheelchair_hw::OccupancyGrid;
+using wheelchair_hw::Pose2D;
+using wheelchair_hw::Scan;
+
+namespace {
+double wallNow() {
+  return std::chrono::duration<double>(std::chrono::steady_clock::now().time_since_epoch()).count();
+}
+// The map grown (with unknown cells) to hold a margin round (x, y): the SLAM
+// map only spans what the sensors saw, which need not hold the chair itself.
+OccupancyGrid around(const OccupancyGrid& map, double x, double y, double margin) {
+  const double res = map.resolution();
+  const double x0 = std::min(map.originX(), x - margin), y0 = std::min(map.originY(), y - margin);
+  const double x1 = std::max(map.originX() + map.width() * res, x + margin);
+  const double y1 = std::max(map.originY() + map.height() * res, y + margin);
+  const int dx = static_cast<int>(std::ceil((map.originX() - x0) / res - 1e-9));
+  const int dy = static_cast<int>(std::ceil((map.originY() - y0) / res - 1e-9));
+  if (dx == 0 && dy == 0 && x1 <= map.originX() + map.width() * res && y1 <= map.originY() + map.height() * res) {
+    return map;
+  }
+  const int w = dx + static_cast<int>(std::ceil((x1 - map.originX()) / res - 1e-9));
+  const int h = dy + static_cast<int>(std::ceil((y1 - map.originY()) / res - 1e-9));
+  OccupancyGrid out(w, h, res, map.originX() - dx * res, map.originY() - dy * res);
+  for (int cy = 0; cy < map.height(); ++cy) {
+    for (int cx = 0; cx < map.width(); ++cx) out.set(cx + dx, cy + dy, map.at(cx, cy));
+  }
+  return out;
+}
+
+}  // namespace
+
+ExplorationRun::Options::Options() {
+  // Exploration goals lie at the edge of the known map: plan through unknown space.
+  navigator.use_grid_planner = true;
+  navigator.grid.allow_unknown = true;
+  navigator.planner.allow_unknown = true;
+}
+
+std::vector<uint8_t> ExplorationRun::reachableFree(const OccupancyGrid& world, const Pose2D& start) {
+  std::vector<uint8_t> reach(world.cells().size(), 0);
+  int sx = 0, sy = 0;
+  if (!world.cellOf(start.x, start.y, sx, sy)) return reach;
+  auto isFree = [&](int x, int y) {
+    const int8_t v = world.at(x, y);
+    return v >= 0 && v < 50;
+  };
+  if (!isFree(sx, sy)) return reach;
+  std::deque<std::pair<int, int>> queue{{sx, sy}};
+  reach[world.index(sx, sy)] = 1;
+  while (!queue.empty()) {
+    const auto [x, y] = queue.front();
+    queue.pop_front();
+    for (int dy = -1; dy <= 1; ++dy) {
+      for (int dx = -1; dx <= 1; ++dx) {
+        const int nx = x + dx, ny = y + dy;
+        if ((dx || dy) && world.inside(nx, ny) && !reach[world.index(nx, ny)] && isFree(nx, ny)) {
+          reach[world.index(nx, ny)] = 1;
+          queue.emplace_back(nx, ny);
+        }
+      }
+    }
+  }
+  return reach;
+}
+
+double ExplorationRun::coverage(const OccupancyGrid& world, const std::vector<uint8_t>& reachable,
+                                std::size_t reachable_count, const OccupancyGrid& map, const Pose2D& map_in_world) {
+  if (reachable_count == 0 || map.width() == 0) return 0.0;
+  const Pose2D to_map = map_in_world.inverse();
+  std::size_t mapped = 0;
+  for (int y = 0; y < world.height(); ++y) {
+    for (int x = 0; x < world.width(); ++x) {
+      if (!reachable[world.index(x, y)]) continue;
+      double mx = 0, my = 0;
+      to_map.transformPoint(world.centreX(x), world.centreY(y), mx, my);
+      int cx = 0, cy = 0;
+      if (!map.cellOf(mx, my, cx, cy)) continue;
+      const int8_t v = map.at(cx, cy);
+      if (v >= 0 && v < 50) ++mapped;
+    }
+  }
+  return static_cast<double>(mapped) / static_cast<double>(reachable_count);
+}
+
+ExplorationRun::Result ExplorationRun::run() const {
+  const double wall0 = wallNow();
+  const Options& o = options_;
+  wheelchair_sim::SimulationSetup::Options so;
+  so.world = o.world;
+  so.sensors = o.sensors;
+  so.noise = o.noise;
+  so.seed = o.seed;
+  wheelchair_sim::SimulationSetup setup(so);
+  wheelchair_sim::Simulation& sim = setup.simulation();
+  const Pose2D start = setup.start();
+
+  std::unique_ptr<slam_plugins::SlamBackend> slam = slam_plugins::BackendRegistry::create(o.slam.plugin);
+  slam->configure(o.slam);
+
+  Result r;
+  r.world_file = setup.worldFile();
+  const OccupancyGrid& world = setup.world()->referenceMap();
+  const std::vector<uint8_t> reachable = reachableFree(world, start);
+  for (uint8_t v : reachable) r.reachable_cells += v;
+
+  Navigator navigator(o.navigator);
+  Explorer explorer(o.explorer);
+  std::unique_ptr<Costmap> costmap;
+  OccupancyGrid map;
+  std::vector<Scan> last_scans(sim.sensors().size());
+  std::vector<bool> have_scan(sim.sensors().size(), false);
+  const Pose2D to_map = start.inverse();
+
+  wheelchair_hw::VelocityCommand command;
+  double next_control = 0.0, next_map = 0.0, next_coverage = 0.0;
+  double last_time = 0.0;
+  Pose2D last_odometry;
+  bool has_goal = false;
+  std::string last_reason;
+  Navigator::State last_state = Navigator::State::kIdle;
+  auto sampleCoverage = [&](double t) {
+    const double share = map.width() > 0 ? coverage(world, reachable, r.reachable_cells, map, start) : 0.0;
+    r.coverage_curve.push_back({t, share});
+    if (share >= 0.95 && r.time_to_95_s < 0.0) r.time_to_95_s = t;
+    r.coverage = share;
+  };
+
+  while (sim.time() < o.time_limit_s) {
+    sim.step(command);
+    const double t = sim.time();
+    for (const Scan& scan : sim.scans()) {
+      const double span = t - last_time;
+      const double f = span > 0.0 ? std::min(1.0, std::max(0.0, (scan.stamp - last_time) / span)) : 1.0;
+      const Pose2D step = last_odometry.between(sim.odometry());
+      slam->addScan(scan, last_odometry * Pose2D(f * step.x, f * step.y, f * step.theta));
+      r.slam_online.push_back({scan.stamp, slam->pose()});
+      for (std::size_t i = 0; i < sim.sensors().size(); ++i) {
+        if (sim.sensors()[i].name == scan.mount.name) {
+          last_scans[i] = scan;
+          have_scan[i] = true;
+        }
+      }
+    }
+    last_time = t;
+    last_odometry = sim.odometry();
+    r.truth.push_back({t, to_map * sim.groundTruth()});
+    r.odometry.push_back({t, sim.odometry()});
+
+    if (t + 1e-9 >= next_map && !r.slam_online.empty()) {
+      next_map = t + o.map_period_s;
+      const Pose2D now_pose = slam->mapToOdom() * sim.odometry();
+      map = around(slam->map(), now_pose.x, now_pose.y, 2.0);
+      if (!costmap) {
+        costmap = std::make_unique<Costmap>(map, o.costmap);
+      } else {
+        costmap->setMap(map);
+      }
+    }
+    if (t + 1e-9 >= next_coverage) {
+      next_coverage = t + o.coverage_period_s;
+      sampleCoverage(t);
+    }
+    if (t + 1e-9 < next_control || !costmap) continue;
+    next_control = t + o.control_period_s;
+
+    const Pose2D pose = slam->mapToOdom() * sim.odometry();
+    std::vector<Costmap::Observation> observations;
+    for (std::size_t i = 0; i < last_scans.size(); ++i) {
+      if (have_scan[i]) observations.push_back(Costmap::observationFromScan(pose, last_scans[i]));
+    }
+    costmap->replaceObservations(observations);
+
+    const Navigator::State before = navigator.state();
+    const Explorer::Decision d = explorer.update(map, *costmap, pose, t, has_goal ? before : Navigator::State::kIdle);
+    if (has_goal && before == Navigator::State::kSucceeded) ++r.goals_reached;
+    if (has_goal && before == Navigator::State::kAborted) ++r.goals_aborted;
+    if (has_goal && (before == Navigator::State::kSucceeded || before == Navigator::State::kAborted)) has_goal = false;
+    if (o.log && d.reason != last_reason) {
+      o.log(t, "explorer: " + d.reason + " (" + std::to_string(d.frontiers) + " frontiers)");
+      last_reason = d.reason;
+    }
+    if (d.kind == Explorer::Decision::Kind::kDone) {
+      r.finish = d.reason;
+      break;
+    }
+    if (d.kind == Explorer::Decision::Kind::kNewGoal) {
+      std::string why;
+      ++r.goals;
+      has_goal = navigator.setGoal(d.goal, pose, t, *costmap, why);
+      if (o.log) {
+        char text[160];
+        std::snprintf(text, sizeof text, "goal (%.2f, %.2f) from (%.2f, %.2f): %s", d.goal.x, d.goal.y, pose.x, pose.y,
+                      has_goal ? "planned" : why.c_str());
+        o.log(t, text);
+      }
+      if (!has_goal) {
+        ++r.goals_aborted;
+        has_goal = true;  // the explorer sees the abort next step and blacklists it
+      }
+    }
+    const Navigator::Output nav = navigator.update(pose, t, sim.odometryVelocity(), t, o.control_period_s, *costmap);
+    command = nav.command;
+    if (o.log && nav.state != last_state) {
+      o.log(t, std::string("navigator: ") + Navigator::stateName(nav.state) + (nav.reason.empty() ? "" : ": " + nav.reason));
+    }
+    last_state = nav.state;
+  }
+  if (r.finish.empty()) r.finish = "time limit";
+  map = slam->map();
+  sampleCoverage(sim.time());
+  r.map = map;
+  r.sim_s = sim.time();
+  r.collisions = sim.collisions();
+  r.wall_s = wallNow() - wall0;
+  return r;
+}
+
+}  // namespace wheelchair_nav

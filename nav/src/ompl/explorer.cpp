@@ -1,0 +1,135 @@
+#include "wheelchair_nav/explorer.h"
+
+#include <algorithm>
+#include <cmath>
+#include <stdexcept>
+
+namespace wheelchair_nav {
+
+using wheelchair_hw::Point2D;
+using wheelchair_hw::Pose2D;
+
+Explorer::Explorer(Options options) : options_(options), search_(options_.frontiers), blacklist_(options_.blacklist) {
+  const Options& o = options_;
+  if (!(o.progress_timeout_s > 0.0)) throw std::invalid_argument("Explorer: progress_timeout_s must be > 0");
+  if (!(o.progress_distance_m > 0.0)) throw std::invalid_argument("Explorer: progress_distance_m must be > 0");
+  if (!(o.reselect_interval_s > 0.0)) throw std::invalid_argument("Explorer: reselect_interval_s must be > 0");
+  if (!(o.same_goal_m >= 0.0)) throw std::invalid_argument("Explorer: same_goal_m must be >= 0");
+  if (!(o.time_limit_s >= 0.0)) throw std::invalid_argument("Explorer: time_limit_s must be >= 0");
+  if (!(o.max_backoff_m >= 0.0)) throw std::invalid_argument("Explorer: max_backoff_m must be >= 0");
+}
+
+bool Explorer::goalFor(const FrontierSearch::Frontier& f, const Costmap& costmap, const Pose2D& robot,
+                       Pose2D& goal) const {
+  // Candidates: the frontier cells nearest its centroid, then the one nearest the robot.
+  std::vector<Point2D> candidates = f.points;
+  std::sort(candidates.begin(), candidates.end(), [&](const Point2D& a, const Point2D& b) {
+    return std::hypot(a.x - f.centroid.x, a.y - f.centroid.y) < std::hypot(b.x - f.centroid.x, b.y - f.centroid.y);
+  });
+  if (candidates.size() > 8) candidates.resize(8);
+  candidates.push_back(f.nearest);
+  const double step = costmap.resolution() * 2.0;
+  for (const Point2D& c : candidates) {
+    double ux = c.x - robot.x, uy = c.y - robot.y;
+    const double n = std::hypot(ux, uy);
+    if (n < 1e-6) {
+      ux = std::cos(robot.theta);
+      uy = std::sin(robot.theta);
+    } else {
+      ux /= n;
+      uy /= n;
+    }
+    const double heading = std::atan2(uy, ux);
+    for (double back = 0.0; back <= options_.max_backoff_m + 1e-9; back += step) {
+      const Pose2D p{c.x - ux * back, c.y - uy * back, heading};
+      const uint8_t cost = costmap.costAt(p.x, p.y);
+      if (cost == Costmap::kUnknown || cost >= Costmap::kInscribed) continue;
+      if (!costmap.footprintInCollision(p)) {
+        goal = p;
+        return true;
+      }
+    }
+  }
+  return false;
+}
+
+void Explorer::dropGoal(const std::string& why) {
+  if (has_goal_) blacklist_.add(target_);
+  has_goal_ = false;
+  last_drop_ = why;
+  last_select_ = -1e300;  // choose again now
+}
+
+Explorer::Decision Explorer::update(const wheelchair_hw::OccupancyGrid& map, const Costmap& costmap, const Pose2D& pose,
+                                    double now, Navigator::State navigator) {
+  Decision d;
+  if (!started_) {
+    started_ = true;
+    start_time_ = now;
+    last_progress_ = now;
+  }
+  if (done_) {
+    d.kind = Decision::Kind::kDone;
+    d.reason = last_drop_;
+    return d;
+  }
+  if (options_.time_limit_s > 0.0 && now - start_time_ >= options_.time_limit_s) {
+    done_ = true;
+    last_drop_ = "time limit reached";
+    d.kind = Decision::Kind::kDone;
+    d.reason = last_drop_;
+    return d;
+  }
+  if (has_goal_) {
+    if (navigator == Navigator::State::kAborted) {
+      dropGoal("the navigator aborted the goal");
+    } else if (navigator == Navigator::State::kSucceeded) {
+      // Arrived: a frontier still there (out of the sensors' sight from the
+      // goal) would only bring the chair back to the same spot.
+      dropGoal("");
+    } else {
+      const double dist = std::hypot(goal_.x - pose.x, goal_.y - pose.y);
+      if (dist < best_distance_ - options_.progress_distance_m) {
+        best_distance_ = dist;
+        last_progress_ = now;
+      } else if (now - last_progress_ > options_.progress_timeout_s) {
+        dropGoal("no progress towards the goal for " + std::to_string(static_cast<int>(options_.progress_timeout_s)) + " s");
+      }
+    }
+  }
+  if (now - last_select_ < options_.reselect_interval_s) {
+    d.reason = last_drop_;
+    return d;
+  }
+  last_select_ = now;
+  int rx = 0, ry = 0;
+  if (!map.cellOf(pose.x, pose.y, rx, ry)) {
+    d.reason = "the chair is not on the map yet";
+    return d;
+  }
+  const std::vector<FrontierSearch::Frontier> frontiers = blacklist_.filter(search_.search(map, pose));
+  d.frontiers = frontiers.size();
+  for (const FrontierSearch::Frontier& f : frontiers) {
+    Pose2D goal;
+    if (!goalFor(f, costmap, pose, goal)) continue;
+    const Point2D target = f.centroid;
+    if (has_goal_ && std::hypot(target.x - target_.x, target.y - target_.y) <= options_.same_goal_m) return d;
+    has_goal_ = true;
+    target_ = target;
+    goal_ = goal;
+    best_distance_ = std::hypot(goal.x - pose.x, goal.y - pose.y);
+    last_progress_ = now;
+    d.kind = Decision::Kind::kNewGoal;
+    d.goal = goal;
+    d.reason = last_drop_;
+    return d;
+  }
+  if (has_goal_) return d;  // none better reachable: keep going
+  done_ = true;
+  last_drop_ = frontiers.empty() ? "no frontier left" : "no frontier with a reachable goal left";
+  d.kind = Decision::Kind::kDone;
+  d.reason = last_drop_;
+  return d;
+}
+
+}  // namespace wheelchair_nav
