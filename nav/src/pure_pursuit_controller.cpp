@@ -68,8 +68,12 @@ VelocityCommand PurePursuitController::limitAcceleration(const VelocityCommand& 
   return v;
 }
 
-bool PurePursuitController::arcCollides(const Pose2D& pose, const VelocityCommand& v, const Costmap& costmap) const {
-  const double horizon = options_.collision_horizon_s;
+bool PurePursuitController::arcCollides(const Pose2D& pose, const VelocityCommand& v, double max_distance,
+                                        const Costmap& costmap) const {
+  // Up to the lookahead point at most (as nav2's controller does): further on
+  // the path bends away from the arc.
+  double horizon = options_.collision_horizon_s;
+  if (std::fabs(v.linear) > 1e-6) horizon = std::min(horizon, max_distance / std::fabs(v.linear));
   if (horizon <= 0.0) return false;
   // Steps of about a cell along the arc (or a tenth of a radian turning on the spot).
   const double step_len = std::max(std::fabs(v.linear) * horizon / costmap.resolution(), std::fabs(v.angular) * horizon / 0.1);
@@ -177,7 +181,8 @@ PurePursuitController::Output PurePursuitController::compute(const Pose2D& pose,
   }
 
   out.command = limitAcceleration(wanted, current, dt);
-  if (costmap && arcCollides(pose, out.command, *costmap)) {
+  const double carrot = std::hypot(local.x, local.y);
+  if (costmap && arcCollides(pose, out.command, std::max(carrot, costmap->resolution()), *costmap)) {
     out.status = Status::kBlocked;
     out.reason = "obstacle on the path ahead";
     out.command = limitAcceleration({}, current, dt);

@@ -41,6 +41,8 @@ class OmplPlanner {
     // A state is valid while its footprint touches no lethal cell; this adds a
     // clearance: centre cells of this cost or more are invalid too (0 = off).
     int centre_cost_limit = 0;
+    // A start in collision is replaced by the nearest valid pose this close (m).
+    double start_escape_m = 0.3;
     bool simplify = true;
     double waypoint_spacing_m = 0.05;  // of the returned path
     // Rotation weight of SE(2) distances (m per rad): turning on the spot counts.

@@ -39,7 +39,8 @@ class PurePursuitController {
     double rotate_to_heading_angle = 0.8;  // rad
     double xy_goal_tolerance = 0.2;        // m
     double yaw_goal_tolerance = 0.25;      // rad
-    // The arc of the command is checked this far ahead (s) with the footprint.
+    // The arc of the command is checked this far ahead (s) with the footprint,
+    // but not beyond the lookahead point.
     double collision_horizon_s = 1.5;
 
     static Options fromModel(const wheelchair_hw::WheelchairModel& model);
@@ -73,7 +74,7 @@ class PurePursuitController {
  private:
   wheelchair_hw::VelocityCommand limitAcceleration(const wheelchair_hw::VelocityCommand& wanted,
                                                    const wheelchair_hw::VelocityCommand& current, double dt) const;
-  bool arcCollides(const wheelchair_hw::Pose2D& pose, const wheelchair_hw::VelocityCommand& v,
+  bool arcCollides(const wheelchair_hw::Pose2D& pose, const wheelchair_hw::VelocityCommand& v, double max_distance,
                    const Costmap& costmap) const;
 
   Options options_;

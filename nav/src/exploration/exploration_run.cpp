@@ -214,7 +214,12 @@ ExplorationRun::Result ExplorationRun::run() const {
     const Navigator::Output nav = navigator.update(pose, t, sim.odometryVelocity(), t, o.control_period_s, *costmap);
     command = nav.command;
     if (o.log && nav.state != last_state) {
-      o.log(t, std::string("navigator: ") + Navigator::stateName(nav.state) + (nav.reason.empty() ? "" : ": " + nav.reason));
+      const Pose2D truth = to_map * sim.groundTruth();
+      char where[96];
+      std::snprintf(where, sizeof where, " at (%.2f, %.2f, %.2f), truly (%.2f, %.2f, %.2f)", pose.x, pose.y, pose.theta,
+                    truth.x, truth.y, truth.theta);
+      o.log(t, std::string("navigator: ") + Navigator::stateName(nav.state) + (nav.reason.empty() ? "" : ": " + nav.reason) +
+                   where);
     }
     last_state = nav.state;
   }

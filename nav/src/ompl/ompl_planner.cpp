@@ -95,6 +95,7 @@ OmplPlanner::OmplPlanner(Options options) : options_(options) {
   if (!(o.time_limit_s > 0.0)) throw std::invalid_argument("OmplPlanner: time_limit_s must be > 0");
   if (!(o.refine_time_s >= 0.0)) throw std::invalid_argument("OmplPlanner: refine_time_s must be >= 0");
   if (!(o.turning_radius > 0.0)) throw std::invalid_argument("OmplPlanner: turning_radius must be > 0");
+  if (!(o.start_escape_m >= 0.0)) throw std::invalid_argument("OmplPlanner: start_escape_m must be >= 0");
   if (!(o.range_m >= 0.0)) throw std::invalid_argument("OmplPlanner: range_m must be >= 0");
   if (!(o.waypoint_spacing_m > 0.0)) throw std::invalid_argument("OmplPlanner: waypoint_spacing_m must be > 0");
   if (!(o.rotation_weight_m > 0.0)) throw std::invalid_argument("OmplPlanner: rotation_weight_m must be > 0");
@@ -134,7 +135,6 @@ OmplPlanner::Result OmplPlanner::plan(const Costmap& costmap, const Pose2D& star
   if (!finite(goal)) return fail("goal pose is not finite");
   if (!costmap.worldToCell(start.x, start.y, cx, cy)) return fail("start is outside the map");
   if (!costmap.worldToCell(goal.x, goal.y, cx, cy)) return fail("goal is outside the map");
-  if (costmap.footprintInCollision(start)) return fail("start is in collision (the footprint touches an obstacle)");
   if (costmap.footprintInCollision(goal)) return fail("goal is in an obstacle (the footprint does not fit there)");
 
   auto valid = [&costmap, &o](double x, double y, double yaw) {
@@ -145,13 +145,39 @@ OmplPlanner::Result OmplPlanner::plan(const Costmap& costmap, const Pose2D& star
   };
   if (!valid(goal.x, goal.y, goal.theta)) return fail("goal is in unknown space or too close to obstacles");
 
+  // A chair whose footprint touches an obstacle (it drifted against a wall, or
+  // the map moved) starts from the nearest valid pose within start_escape_m;
+  // the path begins with the short step there.
+  Pose2D from = start;
+  if (!valid(start.x, start.y, start.theta)) {
+    bool found = false;
+    const double step = costmap.resolution();
+    const int n = static_cast<int>(std::floor(o.start_escape_m / step));
+    for (int ring = 1; ring <= n && !found; ++ring) {
+      for (int dy = -ring; dy <= ring && !found; ++dy) {
+        for (int dx = -ring; dx <= ring && !found; ++dx) {
+          if (std::max(std::abs(dx), std::abs(dy)) != ring) continue;
+          for (double dth : {0.0, 0.15, -0.15}) {
+            const Pose2D p{start.x + dx * step, start.y + dy * step, start.theta + dth};
+            if (valid(p.x, p.y, p.theta)) {
+              from = p;
+              found = true;
+              break;
+            }
+          }
+        }
+      }
+    }
+    if (!found) return fail("start is in collision (the footprint touches an obstacle)");
+  }
+
   // The grid planner first (milliseconds): it settles unreachable goals at
   // once and gives the guide path for the sampler.
   std::vector<Pose2D> guide;
   if (o.guide_bias > 0.0) {
     GridPlanner::Options go;
     go.allow_unknown = o.allow_unknown;
-    const GridPlanner::Result grid = GridPlanner(go).plan(costmap, start, goal);
+    const GridPlanner::Result grid = GridPlanner(go).plan(costmap, from, goal);
     if (!grid.ok && grid.reason.find("no path") != std::string::npos) return fail(grid.reason);
     if (grid.ok) guide = grid.path;
   }
@@ -180,8 +206,8 @@ OmplPlanner::Result OmplPlanner::plan(const Costmap& costmap, const Pose2D& star
   setup.getSpaceInformation()->setStateValidityCheckingResolution(0.5 * costmap.resolution() / extent);
 
   ob::ScopedState<ob::SE2StateSpace> s(space), g(space);
-  s->setXY(start.x, start.y);
-  s->setYaw(start.theta);
+  s->setXY(from.x, from.y);
+  s->setYaw(from.theta);
   g->setXY(goal.x, goal.y);
   g->setYaw(goal.theta);
   setup.setStartAndGoalStates(s, g);
@@ -240,7 +266,8 @@ OmplPlanner::Result OmplPlanner::plan(const Costmap& costmap, const Pose2D& star
   const double length = path.length();
   const unsigned n = static_cast<unsigned>(std::ceil(length / o.waypoint_spacing_m)) + 1;
   path.interpolate(std::max(2u, n));
-  r.path.reserve(path.getStateCount());
+  r.path.reserve(path.getStateCount() + 1);
+  if (from.x != start.x || from.y != start.y || from.theta != start.theta) r.path.push_back(start);
   for (std::size_t i = 0; i < path.getStateCount(); ++i) {
     const auto* se2 = path.getState(i)->as<ob::SE2StateSpace::StateType>();
     r.path.push_back({se2->getX(), se2->getY(), wheelchair_hw::normalizeAngle(se2->getYaw())});
