@@ -7,12 +7,14 @@ add_compile_options(-Wall -Wextra)
 
 # The core sees only wheelchair_hw; wheelchair_sim is for the tests and tools
 # that drive the simulated chair. The ROS skin adds its components below.
-find_package(catkin REQUIRED COMPONENTS wheelchair_hw wheelchair_sim slam_plugins)
+set(ROS_COMPONENTS roscpp nodelet pluginlib tf2_ros actionlib move_base_msgs nav_msgs geometry_msgs sensor_msgs
+  std_msgs)
+find_package(catkin REQUIRED COMPONENTS wheelchair_hw wheelchair_sim slam_plugins ${ROS_COMPONENTS})
 
 catkin_package(
   INCLUDE_DIRS include
   LIBRARIES wheelchair_nav_core wheelchair_nav_ompl wheelchair_nav_exploration
-  CATKIN_DEPENDS wheelchair_hw
+  CATKIN_DEPENDS wheelchair_hw ${ROS_COMPONENTS}
 )
 
 # --- core (ROS-free: costmap, grid planner, frontier search) ---
@@ -35,6 +37,8 @@ if(CATKIN_ENABLE_TESTING)
   target_link_libraries(test_costmap wheelchair_nav_core gtest_main)
   catkin_add_gtest(test_grid_planner test/test_grid_planner.cpp)
   target_link_libraries(test_grid_planner wheelchair_nav_core gtest_main)
+  catkin_add_gtest(test_map_padding test/test_map_padding.cpp)
+  target_link_libraries(test_map_padding wheelchair_nav_core gtest_main)
   catkin_add_gtest(test_frontier_search test/test_frontier_search.cpp)
   target_link_libraries(test_frontier_search wheelchair_nav_core gtest_main)
   # The controller drives the simulated chair (wheelchair_sim's lockstep core).
@@ -85,3 +89,23 @@ if(CATKIN_ENABLE_TESTING)
   endif()
 endif()
 # --- end of exploration ---
+
+# --- ROS skin: the MoveBase nodelet (nodelet_plugins.xml, exported in package.xml) ---
+add_library(wheelchair_nav_nodelets src/ros/move_base_nodelet.cpp)
+target_include_directories(wheelchair_nav_nodelets PRIVATE ${catkin_INCLUDE_DIRS})
+target_link_libraries(wheelchair_nav_nodelets wheelchair_nav_ompl wheelchair_ros_conversions ${catkin_LIBRARIES})
+add_dependencies(wheelchair_nav_nodelets ${catkin_EXPORTED_TARGETS})
+install(TARGETS wheelchair_nav_nodelets
+  ARCHIVE DESTINATION ${CATKIN_PACKAGE_LIB_DESTINATION}
+  LIBRARY DESTINATION ${CATKIN_PACKAGE_LIB_DESTINATION})
+install(FILES nodelet_plugins.xml DESTINATION ${CATKIN_PACKAGE_SHARE_DESTINATION})
+install(DIRECTORY launch DESTINATION ${CATKIN_PACKAGE_SHARE_DESTINATION})
+if(CATKIN_ENABLE_TESTING)
+  # Simulator + SLAM + MoveBase in one manager explore the small room.
+  find_package(rostest REQUIRED)
+  add_rostest_gtest(test_explore_small_room test/explore_small_room.test test/test_explore_small_room.cpp)
+  target_include_directories(test_explore_small_room PRIVATE ${catkin_INCLUDE_DIRS})
+  target_link_libraries(test_explore_small_room ${catkin_LIBRARIES})
+  add_dependencies(test_explore_small_room wheelchair_nav_nodelets)
+endif()
+# --- end of ROS skin ---

@@ -7,6 +7,7 @@
 #include <memory>
 
 #include "slam_plugins/backend_registry.h"
+#include "wheelchair_nav/map_padding.h"
 #include "wheelchair_sim/simulation_setup.h"
 
 namespace wheelchair_nav {
@@ -19,27 +20,6 @@ namespace {
 double wallNow() {
   return std::chrono::duration<double>(std::chrono::steady_clock::now().time_since_epoch()).count();
 }
-// The map grown (with unknown cells) to hold a margin round (x, y): the SLAM
-// map only spans what the sensors saw, which need not hold the chair itself.
-OccupancyGrid around(const OccupancyGrid& map, double x, double y, double margin) {
-  const double res = map.resolution();
-  const double x0 = std::min(map.originX(), x - margin), y0 = std::min(map.originY(), y - margin);
-  const double x1 = std::max(map.originX() + map.width() * res, x + margin);
-  const double y1 = std::max(map.originY() + map.height() * res, y + margin);
-  const int dx = static_cast<int>(std::ceil((map.originX() - x0) / res - 1e-9));
-  const int dy = static_cast<int>(std::ceil((map.originY() - y0) / res - 1e-9));
-  if (dx == 0 && dy == 0 && x1 <= map.originX() + map.width() * res && y1 <= map.originY() + map.height() * res) {
-    return map;
-  }
-  const int w = dx + static_cast<int>(std::ceil((x1 - map.originX()) / res - 1e-9));
-  const int h = dy + static_cast<int>(std::ceil((y1 - map.originY()) / res - 1e-9));
-  OccupancyGrid out(w, h, res, map.originX() - dx * res, map.originY() - dy * res);
-  for (int cy = 0; cy < map.height(); ++cy) {
-    for (int cx = 0; cx < map.width(); ++cx) out.set(cx + dx, cy + dy, map.at(cx, cy));
-  }
-  return out;
-}
-
 }  // namespace
 
 ExplorationRun::Options::Options() {
@@ -162,7 +142,7 @@ ExplorationRun::Result ExplorationRun::run() const {
     if (t + 1e-9 >= next_map && !r.slam_online.empty()) {
       next_map = t + o.map_period_s;
       const Pose2D now_pose = slam->mapToOdom() * sim.odometry();
-      map = around(slam->map(), now_pose.x, now_pose.y, 2.0);
+      map = padToInclude(slam->map(), now_pose.x, now_pose.y, 2.0);
       if (!costmap) {
         costmap = std::make_unique<Costmap>(map, o.costmap);
       } else {

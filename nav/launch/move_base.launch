@@ -1,0 +1,20 @@
+<!-- The wheelchair's navigation: wheelchair_nav/MoveBase on the SLAM map, scans and tf.
+       roslaunch wheelchair_nav move_base.launch                  (goals: move_base_simple/goal, MoveBase action)
+       roslaunch wheelchair_nav move_base.launch explore:=true    (frontier exploration) -->
+<launch>
+  <arg name="planner" default="ompl"/>              <!-- ompl | grid -->
+  <arg name="explore" default="false"/>
+  <arg name="explore_time_limit" default="0"/>      <!-- s; 0: until no frontier is left -->
+  <arg name="scan_topics" default="[laser/scan]"/>
+  <arg name="manager" default="nav_manager"/>
+  <arg name="start_manager" default="true"/>        <!-- false: load into an existing manager -->
+  <arg name="name" default="move_base"/>
+
+  <node if="$(arg start_manager)" pkg="nodelet" type="nodelet" name="$(arg manager)" args="manager" output="screen"/>
+  <node pkg="nodelet" type="nodelet" name="$(arg name)" args="load wheelchair_nav/MoveBase $(arg manager)" output="screen">
+    <param name="planner" value="$(arg planner)"/>
+    <param name="explore" value="$(arg explore)"/>
+    <param name="explore_time_limit" value="$(arg explore_time_limit)"/>
+    <rosparam param="scan_topics" subst_value="true">$(arg scan_topics)</rosparam>
+  </node>
+</launch>

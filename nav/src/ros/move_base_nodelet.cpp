@@ -1,0 +1,346 @@
+// The MoveBase nodelet: the Navigator (and, with ~explore, the Explorer) on
+// the SLAM map, the live scans and tf, as move_base offers it.
+//
+// Subscribes  map (nav_msgs/OccupancyGrid), ~scan_topics (sensor_msgs/LaserScan),
+//             odom (nav_msgs/Odometry: the velocity), move_base_simple/goal
+//             (geometry_msgs/PoseStamped, in the map frame)
+// Action      move_base (move_base_msgs/MoveBase): succeeded, or aborted with the reason
+// Publishes   cmd_vel (geometry_msgs/Twist) at ~controller_frequency, ~plan (nav_msgs/Path),
+//             ~status (std_msgs/String, latched: the navigator's state and reason;
+//             "exploration done: ..." when ~explore has finished)
+// Parameters  ~planner ompl | grid (default ompl), ~global_frame (map), ~base_frame
+//             (base_link), ~controller_frequency (10 Hz), ~scan_topics ([laser/scan]),
+//             ~explore (false), ~explore_time_limit (0 s: none), ~stale_pose (0.5 s)
+// A pose older than ~stale_pose (tf) stops the chair; no map yet: no motion.
+#include <actionlib/server/simple_action_server.h>
+#include <geometry_msgs/PoseStamped.h>
+#include <geometry_msgs/Twist.h>
+#include <move_base_msgs/MoveBaseAction.h>
+#include <nav_msgs/OccupancyGrid.h>
+#include <nav_msgs/Odometry.h>
+#include <nav_msgs/Path.h>
+#include <nodelet/nodelet.h>
+#include <pluginlib/class_list_macros.hpp>
+#include <ros/ros.h>
+#include <sensor_msgs/LaserScan.h>
+#include <std_msgs/String.h>
+#include <tf2_ros/buffer.h>
+#include <tf2_ros/transform_listener.h>
+
+#include <cmath>
+#include <map>
+#include <memory>
+#include <mutex>
+#include <string>
+#include <vector>
+
+#include "wheelchair_hw/ros_conversions.h"
+#include "wheelchair_nav/costmap.h"
+#include "wheelchair_nav/explorer.h"
+#include "wheelchair_nav/map_padding.h"
+#include "wheelchair_nav/navigator.h"
+
+namespace wheelchair_nav {
+
+using wheelchair_hw::Pose2D;
+
+class MoveBaseNodelet : public nodelet::Nodelet {
+ public:
+  ~MoveBaseNodelet() override {
+    timer_.stop();
+    if (server_) server_->shutdown();
+  }
+
+ private:
+  using Server = actionlib::SimpleActionServer<move_base_msgs::MoveBaseAction>;
+
+  void onInit() override;
+  void onMap(const nav_msgs::OccupancyGrid::ConstPtr& msg);
+  void onScan(const sensor_msgs::LaserScan::ConstPtr& msg);
+  void onOdom(const nav_msgs::Odometry::ConstPtr& msg);
+  void onSimpleGoal(const geometry_msgs::PoseStamped::ConstPtr& msg);
+  void onActionGoal();
+  void onPreempt();
+  void onTimer(const ros::TimerEvent&);
+  bool lookupPose(Pose2D& pose, double& stamp);
+  void startGoal(const Pose2D& goal);  // with mutex_ held
+  void publishStatus(const std::string& text);
+  void publishPlan();
+
+  std::mutex mutex_;
+  std::unique_ptr<Navigator> navigator_;
+  std::unique_ptr<Explorer> explorer_;
+  std::unique_ptr<Costmap> costmap_;
+  wheelchair_hw::OccupancyGrid map_;
+  std::map<std::string, Costmap::Observation> observations_;  // per scan frame, newest
+  wheelchair_hw::VelocityCommand velocity_;
+  std::string global_frame_ = "map", base_frame_ = "base_link";
+  double stale_pose_s_ = 0.5;
+  double period_s_ = 0.1;
+  bool explore_ = false;
+  bool has_goal_ = false;
+  bool action_goal_ = false;  // the current goal came through the action
+  bool moving_ = false;       // cmd_vel sent since the last stop
+  std::string last_status_;
+
+  std::unique_ptr<tf2_ros::Buffer> tf_;
+  std::unique_ptr<tf2_ros::TransformListener> tf_listener_;
+  std::unique_ptr<Server> server_;
+  ros::Publisher cmd_pub_, plan_pub_, status_pub_;
+  std::vector<ros::Subscriber> subs_;
+  ros::Timer timer_;
+};
+
+void MoveBaseNodelet::onInit() {
+  ros::NodeHandle& nh = getNodeHandle();
+  ros::NodeHandle& pnh = getPrivateNodeHandle();
+  Navigator::Options no;
+  const std::string planner = pnh.param<std::string>("planner", "ompl");
+  if (planner != "ompl" && planner != "grid") {
+    NODELET_ERROR("MoveBase: ~planner: unknown value '%s' (ompl, grid); using ompl", planner.c_str());
+  }
+  no.use_grid_planner = planner == "grid";
+  explore_ = pnh.param("explore", false);
+  if (explore_) {
+    no.grid.allow_unknown = true;
+    no.planner.allow_unknown = true;
+  }
+  stale_pose_s_ = pnh.param("stale_pose", 0.5);
+  no.stale_pose_s = stale_pose_s_;
+  global_frame_ = pnh.param<std::string>("global_frame", global_frame_);
+  base_frame_ = pnh.param<std::string>("base_frame", base_frame_);
+  const double rate = pnh.param("controller_frequency", 10.0);
+  if (!(rate > 0.0 && rate <= 100.0)) {
+    NODELET_ERROR("MoveBase: ~controller_frequency must be in (0, 100] Hz; using 10");
+  } else {
+    period_s_ = 1.0 / rate;
+  }
+  Explorer::Options eo;
+  eo.time_limit_s = pnh.param("explore_time_limit", 0.0);
+  try {
+    navigator_ = std::make_unique<Navigator>(no);
+    explorer_ = std::make_unique<Explorer>(eo);
+  } catch (const std::exception& e) {
+    NODELET_ERROR("MoveBase: %s", e.what());
+    return;
+  }
+  std::vector<std::string> scan_topics{"laser/scan"};
+  pnh.param("scan_topics", scan_topics, scan_topics);
+
+  tf_ = std::make_unique<tf2_ros::Buffer>();
+  tf_listener_ = std::make_unique<tf2_ros::TransformListener>(*tf_, nh);
+  cmd_pub_ = nh.advertise<geometry_msgs::Twist>("cmd_vel", 10);
+  plan_pub_ = pnh.advertise<nav_msgs::Path>("plan", 1, true);
+  status_pub_ = pnh.advertise<std_msgs::String>("status", 1, true);
+  subs_.push_back(nh.subscribe("map", 1, &MoveBaseNodelet::onMap, this));
+  subs_.push_back(nh.subscribe("odom", 10, &MoveBaseNodelet::onOdom, this));
+  subs_.push_back(nh.subscribe("move_base_simple/goal", 1, &MoveBaseNodelet::onSimpleGoal, this));
+  for (const std::string& t : scan_topics) subs_.push_back(nh.subscribe(t, 5, &MoveBaseNodelet::onScan, this));
+  server_ = std::make_unique<Server>(nh, "move_base", false);
+  server_->registerGoalCallback(boost::bind(&MoveBaseNodelet::onActionGoal, this));
+  server_->registerPreemptCallback(boost::bind(&MoveBaseNodelet::onPreempt, this));
+  server_->start();
+  timer_ = nh.createTimer(ros::Duration(period_s_), &MoveBaseNodelet::onTimer, this);
+  publishStatus(explore_ ? "exploring: waiting for the map" : "idle: waiting for a goal");
+  NODELET_INFO("MoveBase: %s planner, %g Hz%s", planner.c_str(), 1.0 / period_s_, explore_ ? ", exploring" : "");
+}
+
+void MoveBaseNodelet::publishStatus(const std::string& text) {
+  if (text == last_status_) return;
+  last_status_ = text;
+  std_msgs::String s;
+  s.data = text;
+  status_pub_.publish(s);
+}
+
+void MoveBaseNodelet::publishPlan() {
+  std::vector<wheelchair_hw::StampedPose> poses;
+  for (const Pose2D& p : navigator_->path()) poses.push_back({0.0, p});
+  plan_pub_.publish(wheelchair_hw::toPath(poses, ros::Time::now(), global_frame_));
+}
+
+void MoveBaseNodelet::onMap(const nav_msgs::OccupancyGrid::ConstPtr& msg) {
+  wheelchair_hw::OccupancyGrid grid;
+  try {
+    grid = wheelchair_hw::fromOccupancyGridMsg(*msg);
+  } catch (const std::exception& e) {
+    NODELET_WARN_THROTTLE(5.0, "MoveBase: map dropped: %s", e.what());
+    return;
+  }
+  // Grown to hold the chair: a forward LiDAR's map need not reach under it.
+  Pose2D pose;
+  double stamp = 0.0;
+  if (lookupPose(pose, stamp)) grid = padToInclude(grid, pose.x, pose.y, 2.0);
+  std::lock_guard<std::mutex> lock(mutex_);
+  map_ = grid;
+  try {
+    if (!costmap_) {
+      costmap_ = std::make_unique<Costmap>(map_);
+    } else {
+      costmap_->setMap(map_);
+    }
+  } catch (const std::exception& e) {
+    NODELET_WARN_THROTTLE(5.0, "MoveBase: map dropped: %s", e.what());
+  }
+}
+
+void MoveBaseNodelet::onScan(const sensor_msgs::LaserScan::ConstPtr& msg) {
+  geometry_msgs::TransformStamped t;
+  try {
+    t = tf_->lookupTransform(global_frame_, msg->header.frame_id, msg->header.stamp, ros::Duration(0.05));
+  } catch (const tf2::TransformException&) {
+    return;  // not localised yet
+  }
+  const Pose2D sensor = wheelchair_hw::fromTransformMsg(t.transform);
+  Costmap::Observation o;
+  o.origin = {sensor.x, sensor.y};
+  for (std::size_t i = 0; i < msg->ranges.size(); ++i) {
+    const float r = msg->ranges[i];
+    const double a = msg->angle_min + i * msg->angle_increment;
+    if (std::isnan(r) || r < msg->range_min) continue;
+    const bool hit = std::isfinite(r) && r < msg->range_max;
+    const double d = hit ? r : msg->range_max;
+    double x = 0, y = 0;
+    sensor.transformPoint(d * std::cos(a), d * std::sin(a), x, y);
+    (hit ? o.hits : o.misses).push_back({x, y});
+  }
+  std::lock_guard<std::mutex> lock(mutex_);
+  observations_[msg->header.frame_id] = std::move(o);
+}
+
+void MoveBaseNodelet::onOdom(const nav_msgs::Odometry::ConstPtr& msg) {
+  std::lock_guard<std::mutex> lock(mutex_);
+  velocity_ = {msg->twist.twist.linear.x, msg->twist.twist.angular.z};
+}
+
+bool MoveBaseNodelet::lookupPose(Pose2D& pose, double& stamp) {
+  try {
+    const geometry_msgs::TransformStamped t = tf_->lookupTransform(global_frame_, base_frame_, ros::Time(0));
+    pose = wheelchair_hw::fromTransformMsg(t.transform);
+    stamp = t.header.stamp.toSec();
+    return true;
+  } catch (const tf2::TransformException&) {
+    return false;
+  }
+}
+
+void MoveBaseNodelet::startGoal(const Pose2D& goal) {
+  Pose2D pose;
+  double stamp = 0.0;
+  std::string reason;
+  if (!costmap_) {
+    reason = "no map yet";
+  } else if (!lookupPose(pose, stamp)) {
+    reason = "no pose: " + global_frame_ + " -> " + base_frame_ + " is not on tf";
+  } else if (navigator_->setGoal(goal, pose, ros::Time::now().toSec(), *costmap_, reason)) {
+    has_goal_ = true;
+    publishPlan();
+    publishStatus("following");
+    return;
+  }
+  has_goal_ = false;
+  NODELET_WARN("MoveBase: goal (%.2f, %.2f) rejected: %s", goal.x, goal.y, reason.c_str());
+  publishStatus("aborted: " + reason);
+  if (action_goal_ && server_->isActive()) {
+    server_->setAborted(move_base_msgs::MoveBaseResult(), reason);
+  }
+  action_goal_ = false;
+}
+
+void MoveBaseNodelet::onSimpleGoal(const geometry_msgs::PoseStamped::ConstPtr& msg) {
+  std::lock_guard<std::mutex> lock(mutex_);
+  if (!msg->header.frame_id.empty() && msg->header.frame_id != global_frame_) {
+    NODELET_WARN("MoveBase: goal in frame '%s' rejected: give it in '%s'", msg->header.frame_id.c_str(),
+                 global_frame_.c_str());
+    return;
+  }
+  if (action_goal_ && server_->isActive()) server_->setPreempted(move_base_msgs::MoveBaseResult(), "a new goal");
+  action_goal_ = false;
+  startGoal(wheelchair_hw::fromPoseMsg(msg->pose));
+}
+
+void MoveBaseNodelet::onActionGoal() {
+  const auto goal = server_->acceptNewGoal();
+  std::lock_guard<std::mutex> lock(mutex_);
+  action_goal_ = true;
+  const auto& p = goal->target_pose;
+  if (!p.header.frame_id.empty() && p.header.frame_id != global_frame_) {
+    server_->setAborted(move_base_msgs::MoveBaseResult(), "give the goal in frame " + global_frame_);
+    action_goal_ = false;
+    return;
+  }
+  startGoal(wheelchair_hw::fromPoseMsg(p.pose));
+}
+
+void MoveBaseNodelet::onPreempt() {
+  std::lock_guard<std::mutex> lock(mutex_);
+  navigator_->cancel();
+  has_goal_ = false;
+  action_goal_ = false;
+  server_->setPreempted();
+  publishStatus("idle: goal cancelled");
+}
+
+void MoveBaseNodelet::onTimer(const ros::TimerEvent&) {
+  std::lock_guard<std::mutex> lock(mutex_);
+  if (!costmap_ || !navigator_) return;
+  std::vector<Costmap::Observation> obs;
+  for (const auto& kv : observations_) obs.push_back(kv.second);
+  costmap_->replaceObservations(obs);
+
+  Pose2D pose;
+  double stamp = 0.0;
+  const double now = ros::Time::now().toSec();
+  if (!lookupPose(pose, stamp)) {
+    if (moving_) cmd_pub_.publish(geometry_msgs::Twist());
+    moving_ = false;
+    return;
+  }
+  if (explore_ && !explorer_->done()) {
+    const Explorer::Decision d =
+        explorer_->update(map_, *costmap_, pose, now, has_goal_ ? navigator_->state() : Navigator::State::kIdle);
+    if (d.kind == Explorer::Decision::Kind::kDone) {
+      navigator_->cancel();
+      has_goal_ = false;
+      publishStatus("exploration done: " + d.reason);
+      NODELET_INFO("MoveBase: exploration done: %s", d.reason.c_str());
+    } else if (d.kind == Explorer::Decision::Kind::kNewGoal) {
+      startGoal(d.goal);
+      has_goal_ = true;  // an abort is the explorer's to see
+    }
+  }
+  if (!has_goal_) {
+    if (moving_) cmd_pub_.publish(geometry_msgs::Twist());
+    moving_ = false;
+    return;
+  }
+  const Navigator::Output out = navigator_->update(pose, stamp, velocity_, now, period_s_, *costmap_);
+  geometry_msgs::Twist twist;
+  twist.linear.x = out.command.linear;
+  twist.angular.z = out.command.angular;
+  cmd_pub_.publish(twist);
+  moving_ = true;
+  const std::string state = Navigator::stateName(out.state);
+  publishStatus(out.reason.empty() ? state : state + ": " + out.reason);
+  if (out.state == Navigator::State::kSucceeded || out.state == Navigator::State::kAborted) {
+    if (!explore_) has_goal_ = false;
+    if (action_goal_ && server_->isActive()) {
+      if (out.state == Navigator::State::kSucceeded) {
+        server_->setSucceeded();
+      } else {
+        server_->setAborted(move_base_msgs::MoveBaseResult(), out.reason);
+      }
+    }
+    action_goal_ = false;
+  } else if (action_goal_ && server_->isActive()) {
+    move_base_msgs::MoveBaseFeedback f;
+    f.base_position.header.frame_id = global_frame_;
+    f.base_position.header.stamp = ros::Time(stamp);
+    f.base_position.pose = wheelchair_hw::toPoseMsg(pose);
+    server_->publishFeedback(f);
+  }
+}
+
+}  // namespace wheelchair_nav
+
+PLUGINLIB_EXPORT_CLASS(wheelchair_nav::MoveBaseNodelet, nodelet::Nodelet)

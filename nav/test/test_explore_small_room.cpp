@@ -1,0 +1,79 @@
+// Checks the exploration of the small room from outside (explore_small_room.test):
+// the MoveBase nodelet reports that no frontier is left, SLAM's /map then shows
+// the room's free floor, and the chair never touched a wall on the way (the
+// simulator's ground truth stays inside the room, clear of its walls).
+#include <gtest/gtest.h>
+#include <nav_msgs/OccupancyGrid.h>
+#include <nav_msgs/Odometry.h>
+#include <ros/ros.h>
+#include <std_msgs/String.h>
+
+#include <cmath>
+#include <mutex>
+#include <string>
+#include <vector>
+
+namespace {
+
+TEST(ExploreSmallRoom, ExploresUntilNoFrontierIsLeft) {
+  ros::NodeHandle nh, pnh("~");
+  const std::string status_topic = pnh.param<std::string>("status_topic", "/move_base/status");
+  std::mutex mutex;
+  std::vector<std::string> statuses;
+  nav_msgs::OccupancyGrid map;
+  bool have_map = false;
+  double min_x = 1e9, max_x = -1e9, max_abs_y = 0.0;
+  ros::Subscriber s1 = nh.subscribe<std_msgs::String>(status_topic, 100, [&](const std_msgs::String::ConstPtr& m) {
+    std::lock_guard<std::mutex> lock(mutex);
+    statuses.push_back(m->data);
+  });
+  ros::Subscriber s2 = nh.subscribe<nav_msgs::OccupancyGrid>("/map", 1, [&](const nav_msgs::OccupancyGrid::ConstPtr& m) {
+    std::lock_guard<std::mutex> lock(mutex);
+    map = *m;
+    have_map = true;
+  });
+  ros::Subscriber s3 = nh.subscribe<nav_msgs::Odometry>("/ground_truth", 100, [&](const nav_msgs::Odometry::ConstPtr& m) {
+    std::lock_guard<std::mutex> lock(mutex);
+    min_x = std::min(min_x, m->pose.pose.position.x);
+    max_x = std::max(max_x, m->pose.pose.position.x);
+    max_abs_y = std::max(max_abs_y, std::fabs(m->pose.pose.position.y));
+  });
+  ros::AsyncSpinner spinner(2);
+  spinner.start();
+
+  const double end = ros::WallTime::now().toSec() + 200.0;
+  bool done = false;
+  while (!done && ros::WallTime::now().toSec() < end) {
+    ros::WallDuration(0.2).sleep();
+    std::lock_guard<std::mutex> lock(mutex);
+    for (const std::string& s : statuses) done = done || s.rfind("exploration done", 0) == 0;
+  }
+  ros::WallDuration(3.0).sleep();  // the last map
+  std::lock_guard<std::mutex> lock(mutex);
+  ASSERT_TRUE(done) << "no 'exploration done' on " << status_topic << " (last: "
+                    << (statuses.empty() ? "none" : statuses.back()) << ")";
+  bool no_frontier = false;
+  for (const std::string& s : statuses) no_frontier = no_frontier || s == "exploration done: no frontier left";
+  EXPECT_TRUE(no_frontier);
+  ASSERT_TRUE(have_map);
+  // The room's floor: 20 x 8 m less the chair's own blind spots; at 5 cm, 64,000 cells.
+  int free_cells = 0;
+  for (int8_t v : map.data) free_cells += v >= 0 && v < 50 ? 1 : 0;
+  const double free_m2 = free_cells * map.info.resolution * map.info.resolution;
+  RecordProperty("free_m2", std::to_string(free_m2));
+  EXPECT_GT(free_m2, 0.9 * 160.0);
+  EXPECT_LT(free_m2, 1.05 * 160.0 + 10.0);
+  // It drove: the ground truth covered the room's length, and stayed off the side walls.
+  EXPECT_GT(max_x - min_x, 5.0);
+  EXPECT_LT(max_abs_y, 4.0 - 0.3);
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  testing::InitGoogleTest(&argc, argv);
+  ros::init(argc, argv, "test_explore_small_room");
+  const int result = RUN_ALL_TESTS();
+  ros::shutdown();
+  return result;
+}
