@@ -88,6 +88,21 @@ TEST(Navigator, ReachesAGoalThroughTheDoor) {
   }
 }
 
+TEST(Navigator, FallsBackToTheGridPathWhenOmplRunsOutOfTime) {
+  const OccupancyGrid map = room(1.4);
+  Costmap costmap(map);
+  Navigator::Options o;
+  o.planner.time_limit_s = 1e-4;  // OMPL cannot finish
+  std::string reason;
+  EXPECT_FALSE(Navigator(o).setGoal({10.0, 6.0, 0.0}, {2.0, 2.0, 0.0}, 0.0, costmap, reason));
+  EXPECT_NE(reason.find("no path found within"), std::string::npos) << reason;
+  o.grid_fallback = true;
+  Navigator nav(o);
+  const Outcome r = navigate(map, costmap, nav, {2.0, 2.0, 0.0}, {10.0, 6.0, M_PI / 2}, 120.0);
+  EXPECT_EQ(r.state, Navigator::State::kSucceeded) << r.reason;
+  EXPECT_EQ(r.collisions, 0);
+}
+
 TEST(Navigator, RejectsGoalsInWallsAndBehindAClosedWall) {
   const OccupancyGrid map = room(0.0);
   Costmap costmap(map);

@@ -25,6 +25,10 @@ class Navigator {
     OmplPlanner::Options planner;
     bool use_grid_planner = false;  // the grid A* instead of OMPL
     GridPlanner::Options grid;
+    // When OMPL runs out of time, follow the grid planner's path instead
+    // (guarded by the controller's footprint check). Off: in Freiburg 079 it
+    // led the chair into spots it could not leave more often than it helped.
+    bool grid_fallback = false;
     double replan_interval_s = 5.0;
     double blocked_replan_s = 1.0;    // blocked this long: replan
     double progress_timeout_s = 15.0; // no progress_distance_m in this long: recover

@@ -44,11 +44,17 @@ bool Navigator::plan(const Pose2D& pose, double now, const Costmap& costmap, std
     return true;
   }
   const OmplPlanner::Result r = ompl_.plan(costmap, pose, goal_);
-  if (!r.ok) {
-    reason = r.reason;
-    return false;
+  if (r.ok) {
+    controller_.setPath(r.path);
+    return true;
   }
-  controller_.setPath(r.path);
+  reason = r.reason;
+  if (!options_.grid_fallback || r.reason.find("no path found within") == std::string::npos) return false;
+  // OMPL ran out of time (a narrow passage, a long way round): the grid path,
+  // which the controller's footprint check guards.
+  const GridPlanner::Result g = grid_.plan(costmap, pose, goal_);
+  if (!g.ok) return false;
+  controller_.setPath(g.path);
   return true;
 }
 

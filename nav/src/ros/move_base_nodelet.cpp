@@ -6,7 +6,7 @@
 //             (geometry_msgs/PoseStamped, in the map frame)
 // Action      move_base (move_base_msgs/MoveBase): succeeded, or aborted with the reason
 // Publishes   cmd_vel (geometry_msgs/Twist) at ~controller_frequency, ~plan (nav_msgs/Path),
-//             ~status (std_msgs/String, latched: the navigator's state and reason;
+//             ~nav_status (std_msgs/String, latched: the navigator's state and reason;
 //             "exploration done: ..." when ~explore has finished)
 // Parameters  ~planner ompl | grid (default ompl), ~global_frame (map), ~base_frame
 //             (base_link), ~controller_frequency (10 Hz), ~scan_topics ([laser/scan]),
@@ -131,7 +131,7 @@ void MoveBaseNodelet::onInit() {
   tf_listener_ = std::make_unique<tf2_ros::TransformListener>(*tf_, nh);
   cmd_pub_ = nh.advertise<geometry_msgs::Twist>("cmd_vel", 10);
   plan_pub_ = pnh.advertise<nav_msgs::Path>("plan", 1, true);
-  status_pub_ = pnh.advertise<std_msgs::String>("status", 1, true);
+  status_pub_ = pnh.advertise<std_msgs::String>("nav_status", 1, true);  // ~status is the action's
   subs_.push_back(nh.subscribe("map", 1, &MoveBaseNodelet::onMap, this));
   subs_.push_back(nh.subscribe("odom", 10, &MoveBaseNodelet::onOdom, this));
   subs_.push_back(nh.subscribe("move_base_simple/goal", 1, &MoveBaseNodelet::onSimpleGoal, this));
