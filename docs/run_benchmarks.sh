@@ -116,6 +116,16 @@ bench "Global planners in the Intel world (wheelchair_nav planner_bench)" \
   "100 random pairs, surely feasible for the footprint (the grid path with the chair facing along it, and the
 turns at its ends, are collision-free). One JSON line per planner: grid A*, Dijkstra, then the OMPL planners." \
   rosrun wheelchair_nav planner_bench --pairs 100
+explore_worlds() {
+  rosrun wheelchair_nav explore --world freiburg079 --slam particle_filter --planner ompl --time-limit 1200 2> /dev/null
+  rosrun wheelchair_nav explore --world intel --slam particle_filter --planner ompl --time-limit 1800 2> /dev/null
+}
+bench "Frontier exploration (wheelchair_nav explore)" \
+  "the particle filter maps >= 95% of the reachable free area of Freiburg 079 within 20 sim-minutes and of Intel within 30" \
+  "Simulator, SLAM, costmap, explorer and navigator in lockstep; coverage = share of the world's free cells
+8-connected to the start that the SLAM map shows free. Commands: explore --world freiburg079 --slam particle_filter
+--planner ompl --time-limit 1200, then --world intel --time-limit 1800." \
+  explore_worlds
 bench "Costmap and grid planner speed (wheelchair_nav nav_core_bench)" \
   "footprint checks fast enough for the OMPL validity checker (>= 100k/s)" \
   "A synthetic 400 x 400 floor at 0.05 m with the default chair." \
