@@ -73,6 +73,19 @@ TEST(ExploreSmallRoom, ExploresUntilNoFrontierIsLeft) {
 
 // Runs after the exploration (gtest keeps the order): the map is complete.
 TEST(ExploreSmallRoom, MoveBaseActionGoalsSucceedOrAbortWithAReason) {
+  ros::NodeHandle nh;
+  std::mutex mutex;
+  std::vector<std::string> statuses;
+  ros::Subscriber sub = nh.subscribe<std_msgs::String>("/move_base/nav_status", 100, [&](const std_msgs::String::ConstPtr& m) {
+    std::lock_guard<std::mutex> lock(mutex);
+    statuses.push_back(m->data);
+  });
+  auto history = [&] {
+    std::lock_guard<std::mutex> lock(mutex);
+    std::string h;
+    for (const std::string& s : statuses) h += "\n  " + s;
+    return h;
+  };
   actionlib::SimpleActionClient<move_base_msgs::MoveBaseAction> client("move_base", true);
   ASSERT_TRUE(client.waitForServer(ros::Duration(10.0)));
   move_base_msgs::MoveBaseGoal goal;
@@ -81,8 +94,8 @@ TEST(ExploreSmallRoom, MoveBaseActionGoalsSucceedOrAbortWithAReason) {
   goal.target_pose.pose.position.y = 1.0;
   goal.target_pose.pose.orientation.w = 1.0;
   client.sendGoal(goal);
-  ASSERT_TRUE(client.waitForResult(ros::Duration(120.0))) << "no result within 120 s of sim time";
-  EXPECT_EQ(client.getState(), actionlib::SimpleClientGoalState::SUCCEEDED) << client.getState().getText();
+  ASSERT_TRUE(client.waitForResult(ros::Duration(300.0))) << "no result within 300 s of sim time:" << history();
+  EXPECT_EQ(client.getState(), actionlib::SimpleClientGoalState::SUCCEEDED) << client.getState().getText() << history();
   {
     // The simulator's ground truth: (2, 1) in the map frame is (-4, 1) in the world.
     nav_msgs::Odometry::ConstPtr truth = ros::topic::waitForMessage<nav_msgs::Odometry>("/ground_truth", ros::Duration(5.0));

@@ -103,6 +103,26 @@ TEST(Navigator, FallsBackToTheGridPathWhenOmplRunsOutOfTime) {
   EXPECT_EQ(r.collisions, 0);
 }
 
+// The small room (20 x 8 m inside); the chair starts in its north-east corner,
+// too close to the walls to turn on the spot, facing every way in turn.
+TEST(Navigator, LeavesACornerWhateverWayItFaces) {
+  OccupancyGrid g(424, 168, 0.05, -10.6, -4.2, OccupancyGrid::kFree);
+  for (int cy = 0; cy < g.height(); ++cy) {
+    for (int cx = 0; cx < g.width(); ++cx) {
+      if (std::fabs(g.centreX(cx)) >= 10.0 || std::fabs(g.centreY(cy)) >= 4.0) g.set(cx, cy, OccupancyGrid::kOccupied);
+    }
+  }
+  for (int k = 0; k < 8; ++k) {
+    Costmap costmap(g);
+    const Pose2D start{8.86, 3.26, -M_PI + k * M_PI / 4};
+    if (costmap.footprintInCollision(start)) continue;  // that heading does not fit there
+    Navigator nav;
+    const Outcome r = navigate(g, costmap, nav, start, {-4.0, 1.0, 0.0}, 200.0);
+    EXPECT_EQ(r.state, Navigator::State::kSucceeded) << "heading " << start.theta << ": " << r.reason;
+    EXPECT_EQ(r.collisions, 0) << "heading " << start.theta;
+  }
+}
+
 TEST(Navigator, RejectsGoalsInWallsAndBehindAClosedWall) {
   const OccupancyGrid map = room(0.0);
   Costmap costmap(map);

@@ -14,8 +14,8 @@ namespace wheelchair_nav {
 
 // One goal at a time, as move_base does it: plan (OMPL, or the grid planner),
 // follow with the controller, replan now and then and when blocked; when no
-// progress is made, recover by turning on the spot (at most max_recoveries
-// times), then abort with the reason. A stale pose stops the chair.
+// progress is made, recover by backing away and turning on the spot (at most
+// max_recoveries times), then abort with the reason. A stale pose stops the chair.
 class Navigator {
  public:
   enum class State { kIdle, kFollowing, kRecovering, kSucceeded, kAborted };
@@ -34,6 +34,10 @@ class Navigator {
     double progress_timeout_s = 15.0; // no progress_distance_m in this long: recover
     double progress_distance_m = 0.1;
     int max_recoveries = 2;
+    // A recovery backs away first (while the footprint behind is clear), then
+    // turns on the spot the way that is clear.
+    double recovery_backup_m = 0.3;
+    double recovery_backup_speed = 0.1;  // m/s
     double recovery_angle = 2.0 * M_PI;  // turned on the spot per recovery (rad)
     double stale_pose_s = 0.5;           // an older pose stops the chair
   };
@@ -86,6 +90,9 @@ class Navigator {
   double progress_time_ = 0.0;
   int recoveries_ = 0;
   double recovery_turned_ = 0.0;  // rad turned in this recovery
+  wheelchair_hw::Pose2D recovery_start_;
+  bool recovery_backing_ = false;
+  double recovery_direction_ = 1.0;  // +1 counter-clockwise
   double recovery_last_yaw_ = 0.0;
   std::string recovery_cause_;
 };

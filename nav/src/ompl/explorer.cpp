@@ -28,7 +28,12 @@ bool Explorer::goalFor(const FrontierSearch::Frontier& f, const Costmap& costmap
   });
   if (candidates.size() > 8) candidates.resize(8);
   candidates.push_back(f.nearest);
+  // Two passes: first only poses where the chair can turn on the spot (the
+  // centre a circumscribed radius from any obstacle), so that it is never
+  // sent into a corner it cannot leave; then any pose the footprint fits.
   const double step = costmap.resolution() * 2.0;
+  const double turn_clearance = costmap.circumscribedRadius() + costmap.resolution();
+  for (int pass = 0; pass < 2; ++pass) {
   for (const Point2D& c : candidates) {
     double ux = c.x - robot.x, uy = c.y - robot.y;
     const double n = std::hypot(ux, uy);
@@ -44,11 +49,16 @@ bool Explorer::goalFor(const FrontierSearch::Frontier& f, const Costmap& costmap
       const Pose2D p{c.x - ux * back, c.y - uy * back, heading};
       const uint8_t cost = costmap.costAt(p.x, p.y);
       if (cost == Costmap::kUnknown || cost >= Costmap::kInscribed) continue;
+      if (pass == 0) {
+        int cx = 0, cy = 0;
+        if (!costmap.worldToCell(p.x, p.y, cx, cy) || costmap.obstacleDistance(cx, cy) < turn_clearance) continue;
+      }
       if (!costmap.footprintInCollision(p)) {
         goal = p;
         return true;
       }
     }
+  }
   }
   return false;
 }

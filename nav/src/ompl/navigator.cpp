@@ -19,6 +19,8 @@ Navigator::Navigator(Options options)
   if (o.max_recoveries < 0) throw std::invalid_argument("Navigator: max_recoveries must be >= 0");
   if (!(o.recovery_angle > 0.0)) throw std::invalid_argument("Navigator: recovery_angle must be > 0");
   if (!(o.stale_pose_s > 0.0)) throw std::invalid_argument("Navigator: stale_pose_s must be > 0");
+  if (!(o.recovery_backup_m >= 0.0)) throw std::invalid_argument("Navigator: recovery_backup_m must be >= 0");
+  if (!(o.recovery_backup_speed > 0.0)) throw std::invalid_argument("Navigator: recovery_backup_speed must be > 0");
 }
 
 const char* Navigator::stateName(State s) {
@@ -113,6 +115,9 @@ Navigator::Output Navigator::startRecovery(const Pose2D& pose, double now, const
   recovery_cause_ = why;
   recovery_turned_ = 0.0;
   recovery_last_yaw_ = pose.theta;
+  recovery_start_ = pose;
+  recovery_backing_ = options_.recovery_backup_m > 0.0;
+  recovery_direction_ = 1.0;
   (void)now;
   (void)costmap;
   Output out;
@@ -144,13 +149,32 @@ Navigator::Output Navigator::update(const Pose2D& pose, double pose_stamp, const
   }
 
   if (state_ == State::kRecovering) {
+    out.reason = recovery_cause_;
+    const auto& c = options_.controller;
+    // First back away (a chair in a corner cannot turn), while the footprint
+    // a little further back is clear.
+    if (recovery_backing_) {
+      const double backed = std::hypot(pose.x - recovery_start_.x, pose.y - recovery_start_.y);
+      const double look = 0.1;
+      const Pose2D behind{pose.x - look * std::cos(pose.theta), pose.y - look * std::sin(pose.theta), pose.theta};
+      if (backed < options_.recovery_backup_m && !costmap.footprintInCollision(behind)) {
+        out.command = {std::max(-options_.recovery_backup_speed, velocity.linear - c.max_linear_acceleration * dt), 0.0};
+        return out;
+      }
+      recovery_backing_ = false;
+      recovery_last_yaw_ = pose.theta;
+      // Turn the way that is clear.
+      recovery_direction_ = costmap.footprintInCollision({pose.x, pose.y, pose.theta + 0.1}) ? -1.0 : 1.0;
+      out.command = brake(velocity, dt);
+      return out;
+    }
     recovery_turned_ += std::fabs(wheelchair_hw::normalizeAngle(pose.theta - recovery_last_yaw_));
     recovery_last_yaw_ = pose.theta;
-    const double w = options_.controller.max_angular_velocity;
-    const bool turn_blocked = costmap.footprintInCollision({pose.x, pose.y, pose.theta + 0.1});
+    const bool turn_blocked =
+        costmap.footprintInCollision({pose.x, pose.y, pose.theta + 0.1 * recovery_direction_});
     if (recovery_turned_ < options_.recovery_angle && !turn_blocked) {
-      out.command = {0.0, std::min(w, std::fabs(velocity.angular) + options_.controller.max_angular_acceleration * dt)};
-      out.reason = recovery_cause_;
+      const double w = std::min(c.max_angular_velocity, std::fabs(velocity.angular) + c.max_angular_acceleration * dt);
+      out.command = {0.0, recovery_direction_ * w};
       return out;
     }
     // Turned (or cannot turn): try again from here.

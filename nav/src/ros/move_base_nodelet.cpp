@@ -296,6 +296,14 @@ void MoveBaseNodelet::onTimer(const ros::TimerEvent&) {
     moving_ = false;
     return;
   }
+  // The chair off the map's edge (the map came before tf, or has not grown
+  // since): grow it, so that the planners and the explorer have the chair on it.
+  const double margin = 2.0, res = map_.resolution();
+  if (pose.x - margin < map_.originX() || pose.y - margin < map_.originY() ||
+      pose.x + margin > map_.originX() + map_.width() * res || pose.y + margin > map_.originY() + map_.height() * res) {
+    map_ = padToInclude(map_, pose.x, pose.y, margin);
+    costmap_->setMap(map_);
+  }
   if (explore_ && !explorer_->done()) {
     const Explorer::Decision d =
         explorer_->update(map_, *costmap_, pose, now, has_goal_ ? navigator_->state() : Navigator::State::kIdle);
