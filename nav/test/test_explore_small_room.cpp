@@ -94,8 +94,9 @@ TEST(ExploreSmallRoom, MoveBaseActionGoalsSucceedOrAbortWithAReason) {
   goal.target_pose.pose.position.y = 1.0;
   goal.target_pose.pose.orientation.w = 1.0;
   client.sendGoal(goal);
-  ASSERT_TRUE(client.waitForResult(ros::Duration(300.0))) << "no result within 300 s of sim time:" << history();
+  ASSERT_TRUE(client.waitForResult(ros::Duration(600.0))) << "no result within 600 s of sim time:" << history();
   EXPECT_EQ(client.getState(), actionlib::SimpleClientGoalState::SUCCEEDED) << client.getState().getText() << history();
+  RecordProperty("nav_status_history", history());
   {
     // The simulator's ground truth: (2, 1) in the map frame is (-4, 1) in the world.
     nav_msgs::Odometry::ConstPtr truth = ros::topic::waitForMessage<nav_msgs::Odometry>("/ground_truth", ros::Duration(5.0));

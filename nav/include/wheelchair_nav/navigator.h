@@ -31,8 +31,9 @@ class Navigator {
     bool grid_fallback = false;
     double replan_interval_s = 5.0;
     double blocked_replan_s = 1.0;    // blocked this long: replan
-    double progress_timeout_s = 15.0; // no progress_distance_m in this long: recover
+    double progress_timeout_s = 15.0; // no progress (below) in this long: recover
     double progress_distance_m = 0.1;
+    double progress_angle = 0.3;  // rad: turning this far counts as progress too
     int max_recoveries = 2;
     // A recovery backs away first (while the footprint behind is clear), then
     // turns on the spot the way that is clear.

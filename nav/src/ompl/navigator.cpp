@@ -16,6 +16,7 @@ Navigator::Navigator(Options options)
   if (!(o.blocked_replan_s > 0.0)) throw std::invalid_argument("Navigator: blocked_replan_s must be > 0");
   if (!(o.progress_timeout_s > 0.0)) throw std::invalid_argument("Navigator: progress_timeout_s must be > 0");
   if (!(o.progress_distance_m > 0.0)) throw std::invalid_argument("Navigator: progress_distance_m must be > 0");
+  if (!(o.progress_angle > 0.0)) throw std::invalid_argument("Navigator: progress_angle must be > 0");
   if (o.max_recoveries < 0) throw std::invalid_argument("Navigator: max_recoveries must be >= 0");
   if (!(o.recovery_angle > 0.0)) throw std::invalid_argument("Navigator: recovery_angle must be > 0");
   if (!(o.stale_pose_s > 0.0)) throw std::invalid_argument("Navigator: stale_pose_s must be > 0");
@@ -142,8 +143,9 @@ Navigator::Output Navigator::update(const Pose2D& pose, double pose_stamp, const
     return out;
   }
 
-  // Progress watch.
-  if (std::hypot(pose.x - progress_pose_.x, pose.y - progress_pose_.y) >= options_.progress_distance_m) {
+  // Progress watch: moving, or turning (at the goal the chair only turns).
+  if (std::hypot(pose.x - progress_pose_.x, pose.y - progress_pose_.y) >= options_.progress_distance_m ||
+      std::fabs(wheelchair_hw::normalizeAngle(pose.theta - progress_pose_.theta)) >= options_.progress_angle) {
     progress_pose_ = pose;
     progress_time_ = now;
   }
