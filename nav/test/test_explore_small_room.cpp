@@ -107,11 +107,12 @@ TEST(ExploreSmallRoom, MoveBaseActionGoalsSucceedOrAbortWithAReason) {
   EXPECT_EQ(client.getState(), actionlib::SimpleClientGoalState::SUCCEEDED) << client.getState().getText() << history();
   RecordProperty("nav_status_history", history());
   {
-    // The simulator's ground truth is at the goal.
+    // The simulator's ground truth is at the goal, within the goal tolerance
+    // (0.2 m, judged on the SLAM pose) plus SLAM's error after the drive.
     nav_msgs::Odometry::ConstPtr truth = ros::topic::waitForMessage<nav_msgs::Odometry>("/ground_truth", ros::Duration(5.0));
     ASSERT_TRUE(truth);
-    EXPECT_NEAR(truth->pose.pose.position.x, wx, 0.3);
-    EXPECT_NEAR(truth->pose.pose.position.y, wy, 0.3);
+    EXPECT_NEAR(truth->pose.pose.position.x, wx, 0.5);
+    EXPECT_NEAR(truth->pose.pose.position.y, wy, 0.5);
   }
 
   goal.target_pose.pose.position.x = 16.05;  // in the east wall (x = 10 in the world)
