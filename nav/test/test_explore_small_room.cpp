@@ -89,21 +89,22 @@ TEST(ExploreSmallRoom, MoveBaseActionGoalsSucceedOrAbortWithAReason) {
   };
   actionlib::SimpleActionClient<move_base_msgs::MoveBaseAction> client("move_base", true);
   ASSERT_TRUE(client.waitForServer(ros::Duration(10.0)));
-  // A goal 1.5 m from where exploration left the chair, towards the room's
-  // centre (long drives are slow, see docs/nav_results.md). The map frame
-  // starts at the start pose (-6, 0, 0) of the world.
+  // A goal 5 m along the room's axis from where exploration left the chair,
+  // towards the far end. The map frame starts at the start pose (-6, 0, 0) of
+  // the world; the room is 20 x 8 m round the world's origin.
   nav_msgs::Odometry::ConstPtr here = ros::topic::waitForMessage<nav_msgs::Odometry>("/ground_truth", ros::Duration(5.0));
   ASSERT_TRUE(here);
-  const double hx = here->pose.pose.position.x, hy = here->pose.pose.position.y;
-  const double d = std::max(1e-6, std::hypot(hx, hy));
-  const double wx = hx - 1.5 * hx / d, wy = hy - 1.5 * hy / d;  // the goal in the world
+  const double hx = here->pose.pose.position.x;
+  const double wx = hx > 0.0 ? hx - 5.0 : hx + 5.0, wy = 1.0;  // the goal in the world
   move_base_msgs::MoveBaseGoal goal;
   goal.target_pose.header.frame_id = "map";
   goal.target_pose.pose.position.x = wx + 6.0;
   goal.target_pose.pose.position.y = wy;
   goal.target_pose.pose.orientation.w = 1.0;
   client.sendGoal(goal);
-  ASSERT_TRUE(client.waitForResult(ros::Duration(600.0))) << "no result within 600 s of sim time:" << history();
+  const ros::Time sent = ros::Time::now();
+  ASSERT_TRUE(client.waitForResult(ros::Duration(300.0))) << "no result within 300 s of sim time:" << history();
+  RecordProperty("action_goal_sim_s", std::to_string((ros::Time::now() - sent).toSec()));
   EXPECT_EQ(client.getState(), actionlib::SimpleClientGoalState::SUCCEEDED) << client.getState().getText() << history();
   RecordProperty("nav_status_history", history());
   {

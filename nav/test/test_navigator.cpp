@@ -5,6 +5,8 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <deque>
+#include <random>
 #include <memory>
 
 #include "wheelchair_hw/occupancy_grid.h"
@@ -40,8 +42,12 @@ struct Outcome {
   int recoveries = 0;
 };
 
+// velocity_delay_steps: the measured velocity reaches the navigator this many
+// control steps late, and with velocity_noise (m/s, rad/s: uniform, seeded)
+// on it, as wheel odometry does through ROS.
 Outcome navigate(const OccupancyGrid& map, Costmap& costmap, Navigator& nav, const Pose2D& start, const Pose2D& goal,
-                 double limit_s, const std::function<void(double, Costmap&)>& during = {}) {
+                 double limit_s, const std::function<void(double, Costmap&)>& during = {}, int velocity_delay_steps = 0,
+                 double velocity_noise = 0.0) {
   auto world = std::make_shared<wheelchair_sim::GridWorld>("room", map);
   wheelchair_sim::Simulation::Options so;
   so.start = start;
@@ -55,9 +61,14 @@ Outcome navigate(const OccupancyGrid& map, Costmap& costmap, Navigator& nav, con
   }
   const double dt = 0.05;
   double t = 0.0;
+  std::deque<wheelchair_hw::VelocityCommand> measured;
+  std::mt19937 random(7);
+  std::uniform_real_distribution<double> noise(-velocity_noise, velocity_noise);
   for (; t < limit_s; t += dt) {
     if (during) during(t, costmap);
-    const Navigator::Output out = nav.update(sim.groundTruth(), t, sim.velocity(), t, dt, costmap);
+    measured.push_back({sim.velocity().linear + noise(random), sim.velocity().angular + noise(random)});
+    while (static_cast<int>(measured.size()) > velocity_delay_steps + 1) measured.pop_front();
+    const Navigator::Output out = nav.update(sim.groundTruth(), t, measured.front(), t, dt, costmap);
     if (out.state == Navigator::State::kSucceeded || out.state == Navigator::State::kAborted) {
       o.reason = out.reason;
       break;
@@ -154,6 +165,42 @@ TEST(Navigator, RecoversTwiceThenAbortsWhenTheDoorStaysBlocked) {
   EXPECT_NE(r.reason.find("2 recoveries"), std::string::npos) << r.reason;
   EXPECT_EQ(r.collisions, 0);
   EXPECT_LT(r.time_s, 120.0);  // no endless spinning
+}
+
+// Odometry through ROS comes late and noisy; limiting the acceleration against
+// it kept the chair at half its speed. 8 m at 0.4 m/s: 20 s.
+TEST(Navigator, KeepsItsSpeedWhenTheMeasuredVelocityComesLate) {
+  const OccupancyGrid map = room(8.0);
+  Costmap costmap(map);
+  Navigator nav;
+  const Pose2D goal{10.5, 4.0, 0.0};
+  const Outcome r = navigate(map, costmap, nav, {2.5, 4.0, 0.0}, goal, 120.0, {}, 4, 0.2);
+  EXPECT_EQ(r.state, Navigator::State::kSucceeded) << r.reason;
+  EXPECT_LT(r.time_s, 26.0);
+  EXPECT_EQ(r.collisions, 0);
+}
+
+// A pose that swings to and fro on the spot (a chair held back, or a pose
+// jumping about) is no progress: recoveries, then an abort with the reason,
+// never an endless "following".
+TEST(Navigator, SwingingOnTheSpotIsNoProgress) {
+  const OccupancyGrid map = room(1.4);
+  Costmap costmap(map);
+  Navigator nav;
+  std::string reason;
+  ASSERT_TRUE(nav.setGoal({4.5, 2.0, 0.0}, {2.0, 2.0, 0.0}, 0.0, costmap, reason)) << reason;
+  Navigator::Output out;
+  double t = 0.0;
+  for (; t < 300.0 && out.state != Navigator::State::kAborted; t += 0.1) {
+    const int swing = static_cast<int>(t / 2.0) % 2;
+    const Pose2D pose{2.0 + 0.1 * swing, 2.0, swing ? 0.6 : -0.6};
+    out = nav.update(pose, t, {}, t, 0.1, costmap);
+    ASSERT_NE(out.state, Navigator::State::kSucceeded);
+  }
+  EXPECT_EQ(out.state, Navigator::State::kAborted);
+  EXPECT_NE(out.reason.find("no progress"), std::string::npos) << out.reason;
+  EXPECT_EQ(nav.recoveries(), 2);
+  EXPECT_LT(t, 150.0);
 }
 
 TEST(Navigator, AStalePoseStopsTheChair) {

@@ -30,10 +30,21 @@ class Navigator {
     // led the chair into spots it could not leave more often than it helped.
     bool grid_fallback = false;
     double replan_interval_s = 5.0;
+    // No periodic replans this near the goal: a new path there only moves
+    // the last few centimetres about.
+    double replan_min_distance_m = 1.0;
     double blocked_replan_s = 1.0;    // blocked this long: replan
-    double progress_timeout_s = 15.0; // no progress (below) in this long: recover
-    double progress_distance_m = 0.1;
-    double progress_angle = 0.3;  // rad: turning this far counts as progress too
+    // No progress in this long: recover. Progress is moving progress_distance_m
+    // from where the chair was when it last made progress, or, at the goal's
+    // position, turning progress_angle nearer its heading. Swinging to and fro
+    // (or a pose jumping about) is not progress.
+    double progress_timeout_s = 15.0;
+    double progress_distance_m = 0.25;
+    double progress_angle = 0.3;  // rad
+    // Accelerate from the last command instead of the measured velocity (as
+    // velocity_smoother's open-loop mode does): measured velocity comes late,
+    // and limiting against it keeps the chair below its speed.
+    bool open_loop_acceleration = true;
     int max_recoveries = 2;
     // A recovery backs away first (while the footprint behind is clear), then
     // turns on the spot the way that is clear.
@@ -73,6 +84,9 @@ class Navigator {
 
  private:
   bool plan(const wheelchair_hw::Pose2D& pose, double now, const Costmap& costmap, std::string& reason);
+  Output step(const wheelchair_hw::Pose2D& pose, double pose_stamp, const wheelchair_hw::VelocityCommand& velocity,
+              double now, double dt, const Costmap& costmap);
+  bool madeProgress(const wheelchair_hw::Pose2D& pose);
   Output abort(const std::string& why, const wheelchair_hw::VelocityCommand& velocity, double dt);
   Output startRecovery(const wheelchair_hw::Pose2D& pose, double now, const wheelchair_hw::VelocityCommand& velocity,
                        double dt, const Costmap& costmap, const std::string& why);
@@ -89,9 +103,13 @@ class Navigator {
   double blocked_since_ = -1.0;
   wheelchair_hw::Pose2D progress_pose_;
   double progress_time_ = 0.0;
+  double best_yaw_error_ = 1e9;  // at the goal's position
+  wheelchair_hw::VelocityCommand last_command_;
+  bool have_last_command_ = false;
   int recoveries_ = 0;
   double recovery_turned_ = 0.0;  // rad turned in this recovery
   wheelchair_hw::Pose2D recovery_start_;
+  double recovery_phase_start_ = 0.0;  // when backing, or turning, began
   bool recovery_backing_ = false;
   double recovery_direction_ = 1.0;  // +1 counter-clockwise
   double recovery_last_yaw_ = 0.0;

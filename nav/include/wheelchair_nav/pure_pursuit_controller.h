@@ -70,6 +70,8 @@ class PurePursuitController {
                  const Costmap* costmap);
 
   const Options& options() const { return options_; }
+  // Within the goal's xy tolerance once: only turning to its heading is left.
+  bool rotatingToGoal() const { return rotating_to_goal_; }
 
  private:
   wheelchair_hw::VelocityCommand limitAcceleration(const wheelchair_hw::VelocityCommand& wanted,

@@ -17,6 +17,7 @@ Navigator::Navigator(Options options)
   if (!(o.progress_timeout_s > 0.0)) throw std::invalid_argument("Navigator: progress_timeout_s must be > 0");
   if (!(o.progress_distance_m > 0.0)) throw std::invalid_argument("Navigator: progress_distance_m must be > 0");
   if (!(o.progress_angle > 0.0)) throw std::invalid_argument("Navigator: progress_angle must be > 0");
+  if (!(o.replan_min_distance_m >= 0.0)) throw std::invalid_argument("Navigator: replan_min_distance_m must be >= 0");
   if (o.max_recoveries < 0) throw std::invalid_argument("Navigator: max_recoveries must be >= 0");
   if (!(o.recovery_angle > 0.0)) throw std::invalid_argument("Navigator: recovery_angle must be > 0");
   if (!(o.stale_pose_s > 0.0)) throw std::invalid_argument("Navigator: stale_pose_s must be > 0");
@@ -68,6 +69,8 @@ bool Navigator::setGoal(const Pose2D& goal, const Pose2D& pose, double now, cons
   blocked_since_ = -1.0;
   progress_pose_ = pose;
   progress_time_ = now;
+  best_yaw_error_ = 1e9;
+  have_last_command_ = false;
   if (!plan(pose, now, costmap, reason)) {
     controller_.clear();
     state_ = State::kAborted;
@@ -117,9 +120,9 @@ Navigator::Output Navigator::startRecovery(const Pose2D& pose, double now, const
   recovery_turned_ = 0.0;
   recovery_last_yaw_ = pose.theta;
   recovery_start_ = pose;
+  recovery_phase_start_ = now;
   recovery_backing_ = options_.recovery_backup_m > 0.0;
   recovery_direction_ = 1.0;
-  (void)now;
   (void)costmap;
   Output out;
   out.state = state_;
@@ -128,8 +131,27 @@ Navigator::Output Navigator::startRecovery(const Pose2D& pose, double now, const
   return out;
 }
 
+bool Navigator::madeProgress(const Pose2D& pose) {
+  if (std::hypot(pose.x - progress_pose_.x, pose.y - progress_pose_.y) >= options_.progress_distance_m) return true;
+  if (!controller_.rotatingToGoal()) return false;
+  const double yaw_error = std::fabs(wheelchair_hw::normalizeAngle(goal_.theta - pose.theta));
+  if (best_yaw_error_ > 1e8) best_yaw_error_ = yaw_error;
+  if (yaw_error > best_yaw_error_ - options_.progress_angle) return false;
+  best_yaw_error_ = yaw_error;
+  return true;
+}
+
 Navigator::Output Navigator::update(const Pose2D& pose, double pose_stamp, const VelocityCommand& velocity, double now,
                                     double dt, const Costmap& costmap) {
+  const bool open_loop = options_.open_loop_acceleration && have_last_command_;
+  const Output out = step(pose, pose_stamp, open_loop ? last_command_ : velocity, now, dt, costmap);
+  last_command_ = out.command;
+  have_last_command_ = state_ == State::kFollowing || state_ == State::kRecovering;
+  return out;
+}
+
+Navigator::Output Navigator::step(const Pose2D& pose, double pose_stamp, const VelocityCommand& velocity, double now,
+                                  double dt, const Costmap& costmap) {
   Output out;
   out.state = state_;
   if (state_ == State::kIdle || state_ == State::kSucceeded || state_ == State::kAborted) {
@@ -143,9 +165,7 @@ Navigator::Output Navigator::update(const Pose2D& pose, double pose_stamp, const
     return out;
   }
 
-  // Progress watch: moving, or turning (at the goal the chair only turns).
-  if (std::hypot(pose.x - progress_pose_.x, pose.y - progress_pose_.y) >= options_.progress_distance_m ||
-      std::fabs(wheelchair_hw::normalizeAngle(pose.theta - progress_pose_.theta)) >= options_.progress_angle) {
+  if (madeProgress(pose)) {
     progress_pose_ = pose;
     progress_time_ = now;
   }
@@ -159,11 +179,16 @@ Navigator::Output Navigator::update(const Pose2D& pose, double pose_stamp, const
       const double backed = std::hypot(pose.x - recovery_start_.x, pose.y - recovery_start_.y);
       const double look = 0.1;
       const Pose2D behind{pose.x - look * std::cos(pose.theta), pose.y - look * std::sin(pose.theta), pose.theta};
-      if (backed < options_.recovery_backup_m && !costmap.footprintInCollision(behind)) {
+      // A chair that does not move back (held, or wheels slipping) gives up
+      // backing after twice the time it should take.
+      const double backup_time = 2.0 * options_.recovery_backup_m / options_.recovery_backup_speed + 2.0;
+      if (backed < options_.recovery_backup_m && !costmap.footprintInCollision(behind) &&
+          now - recovery_phase_start_ < backup_time) {
         out.command = {std::max(-options_.recovery_backup_speed, velocity.linear - c.max_linear_acceleration * dt), 0.0};
         return out;
       }
       recovery_backing_ = false;
+      recovery_phase_start_ = now;
       recovery_last_yaw_ = pose.theta;
       // Turn the way that is clear.
       recovery_direction_ = costmap.footprintInCollision({pose.x, pose.y, pose.theta + 0.1}) ? -1.0 : 1.0;
@@ -174,7 +199,8 @@ Navigator::Output Navigator::update(const Pose2D& pose, double pose_stamp, const
     recovery_last_yaw_ = pose.theta;
     const bool turn_blocked =
         costmap.footprintInCollision({pose.x, pose.y, pose.theta + 0.1 * recovery_direction_});
-    if (recovery_turned_ < options_.recovery_angle && !turn_blocked) {
+    const double turn_time = 2.0 * options_.recovery_angle / c.max_angular_velocity + 2.0;
+    if (recovery_turned_ < options_.recovery_angle && !turn_blocked && now - recovery_phase_start_ < turn_time) {
       const double w = std::min(c.max_angular_velocity, std::fabs(velocity.angular) + c.max_angular_acceleration * dt);
       out.command = {0.0, recovery_direction_ * w};
       return out;
@@ -183,6 +209,7 @@ Navigator::Output Navigator::update(const Pose2D& pose, double pose_stamp, const
     std::string why;
     progress_pose_ = pose;
     progress_time_ = now;
+    best_yaw_error_ = 1e9;
     blocked_since_ = -1.0;
     if (!plan(pose, now, costmap, why)) return startRecovery(pose, now, velocity, dt, costmap, why);
     state_ = State::kFollowing;
@@ -192,7 +219,9 @@ Navigator::Output Navigator::update(const Pose2D& pose, double pose_stamp, const
     return startRecovery(pose, now, velocity, dt, costmap,
                          "no progress for " + std::to_string(static_cast<int>(options_.progress_timeout_s)) + " s");
   }
-  if (now - last_plan_ >= options_.replan_interval_s) {
+  const double to_goal = std::hypot(goal_.x - pose.x, goal_.y - pose.y);
+  if (now - last_plan_ >= options_.replan_interval_s && to_goal > options_.replan_min_distance_m &&
+      !controller_.rotatingToGoal()) {
     std::string why;
     if (!plan(pose, now, costmap, why)) return startRecovery(pose, now, velocity, dt, costmap, why);
   }
