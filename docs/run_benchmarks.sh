@@ -116,16 +116,30 @@ bench "Global planners in the Intel world (wheelchair_nav planner_bench)" \
   "100 random pairs, surely feasible for the footprint (the grid path with the chair facing along it, and the
 turns at its ends, are collision-free). One JSON line per planner: grid A*, Dijkstra, then the OMPL planners." \
   rosrun wheelchair_nav planner_bench --pairs 100
-explore_worlds() {
-  rosrun wheelchair_nav explore --world freiburg079 --slam particle_filter --planner ompl --time-limit 1200 2> /dev/null
-  rosrun wheelchair_nav explore --world intel --slam particle_filter --planner ompl --time-limit 1800 2> /dev/null
-}
-bench "Frontier exploration (wheelchair_nav explore)" \
-  "the particle filter maps >= 95% of the reachable free area of Freiburg 079 within 20 sim-minutes and of Intel within 30" \
-  "Simulator, SLAM, costmap, explorer and navigator in lockstep; coverage = share of the world's free cells
-8-connected to the start that the SLAM map shows free. Commands: explore --world freiburg079 --slam particle_filter
---planner ompl --time-limit 1200, then --world intel --time-limit 1800." \
-  explore_worlds
+# The dissertation's first phase (issue 6): every backend explores Freiburg 079,
+# Intel and ACES (20, 30, 40 sim-min) and maps one recorded route; once, two
+# runs at a time, into build/slam_compare_nav. BENCH_NAV_COMPARE=0 skips it.
+if [ "${BENCH_NAV_COMPARE:-1}" != 0 ]; then
+  root=$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)
+  nav_out=$root/build/slam_compare_nav
+  nav_cmd=(rosrun wheelchair_nav slam_compare --jobs 2 --out "$nav_out")
+  echo "== SLAM comparison in exploration and on a route (wheelchair_nav slam_compare), into $nav_out" >&2
+  rm -rf "$nav_out"
+  "${nav_cmd[@]}" >&2 || true
+  {
+    echo "## SLAM backends in exploration and on a recorded route (wheelchair_nav slam_compare)"
+    echo
+    echo "Goals: the whole comparison in <= 30 min of wall time on this two-core machine; exploration with"
+    echo "particle_filter maps >= 95% of the reachable free area of Freiburg 079 within 20 sim-minutes and"
+    echo "of Intel within 30. Discussion: docs/nav_results.md. Maps, path and CPU/RAM plots:"
+    echo "build/slam_compare_nav/report.md."
+    echo
+    echo "Command: \`${nav_cmd[*]}\`"
+    echo
+    grep -v '^!\[\|^| backend | map\|^|---|---|---|$\|map.png' "$nav_out/report.md" | sed 's/^### /#### /; s/^## /### /; /^# SLAM backends compared/d'
+    echo
+  } >> "$tmp"
+fi
 bench "Costmap and grid planner speed (wheelchair_nav nav_core_bench)" \
   "footprint checks fast enough for the OMPL validity checker (>= 100k/s)" \
   "A synthetic 400 x 400 floor at 0.05 m with the default chair." \

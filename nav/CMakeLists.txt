@@ -76,7 +76,7 @@ add_library(wheelchair_nav_exploration src/exploration/exploration_run.cpp)
 target_include_directories(wheelchair_nav_exploration PUBLIC ${wheelchair_sim_INCLUDE_DIRS} ${slam_plugins_INCLUDE_DIRS})
 target_link_libraries(wheelchair_nav_exploration wheelchair_nav_ompl wheelchair_sim_core slam_core)
 add_executable(explore tools/explore_main.cpp)
-target_link_libraries(explore wheelchair_nav_exploration)
+target_link_libraries(explore wheelchair_nav_exploration slam_metrics slam_mrpt)
 install(TARGETS wheelchair_nav_exploration explore
   RUNTIME DESTINATION ${CATKIN_PACKAGE_BIN_DESTINATION}
   ARCHIVE DESTINATION ${CATKIN_PACKAGE_LIB_DESTINATION}
@@ -91,7 +91,7 @@ endif()
 # --- end of exploration ---
 
 # --- ROS skin: the MoveBase nodelet (nodelet_plugins.xml, exported in package.xml) ---
-add_library(wheelchair_nav_nodelets src/ros/move_base_nodelet.cpp)
+add_library(wheelchair_nav_nodelets src/ros/move_base_nodelet.cpp src/ros/explore_nodelet.cpp)
 target_include_directories(wheelchair_nav_nodelets PRIVATE ${catkin_INCLUDE_DIRS})
 target_link_libraries(wheelchair_nav_nodelets wheelchair_nav_ompl wheelchair_ros_conversions ${catkin_LIBRARIES})
 add_dependencies(wheelchair_nav_nodelets ${catkin_EXPORTED_TARGETS})
@@ -107,5 +107,8 @@ if(CATKIN_ENABLE_TESTING)
   target_include_directories(test_explore_small_room PRIVATE ${catkin_INCLUDE_DIRS})
   target_link_libraries(test_explore_small_room ${catkin_LIBRARIES})
   add_dependencies(test_explore_small_room wheelchair_nav_nodelets)
+  # scripts/slam_compare on the small room (explore, run_circuit, slam_eval).
+  catkin_add_nosetests(test/test_slam_compare.py)
 endif()
+install(PROGRAMS scripts/slam_compare DESTINATION ${CATKIN_PACKAGE_BIN_DESTINATION})
 # --- end of ROS skin ---

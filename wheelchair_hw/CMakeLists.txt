@@ -32,6 +32,7 @@ add_library(wheelchair_model
   src/sensor_config.cpp
   src/urdf_writer.cpp
   src/atomic_file.cpp
+  src/make_directories.cpp
   src/json_object.cpp
   src/occupancy_grid.cpp
   src/image_file.cpp

@@ -1,6 +1,7 @@
-<!-- The wheelchair's navigation: wheelchair_nav/MoveBase on the SLAM map, scans and tf.
+<!-- The wheelchair's navigation: wheelchair_nav/MoveBase on the SLAM map, scans and tf,
+     and with explore:=true the wheelchair_nav/Explore nodelet sending it frontier goals.
        roslaunch wheelchair_nav move_base.launch                  (goals: move_base_simple/goal, MoveBase action)
-       roslaunch wheelchair_nav move_base.launch explore:=true    (frontier exploration) -->
+       roslaunch wheelchair_nav move_base.launch explore:=true    (frontier exploration; status on /explore/status) -->
 <launch>
   <arg name="planner" default="ompl"/>              <!-- ompl | grid -->
   <arg name="explore" default="false"/>
@@ -13,8 +14,13 @@
   <node if="$(arg start_manager)" pkg="nodelet" type="nodelet" name="$(arg manager)" args="manager" output="screen"/>
   <node pkg="nodelet" type="nodelet" name="$(arg name)" args="load wheelchair_nav/MoveBase $(arg manager)" output="screen">
     <param name="planner" value="$(arg planner)"/>
-    <param name="explore" value="$(arg explore)"/>
-    <param name="explore_time_limit" value="$(arg explore_time_limit)"/>
+    <!-- exploration goals lie at the edge of the known map -->
+    <param name="allow_unknown" value="$(arg explore)"/>
     <rosparam param="scan_topics" subst_value="true">$(arg scan_topics)</rosparam>
+  </node>
+  <node if="$(arg explore)" pkg="nodelet" type="nodelet" name="explore" args="load wheelchair_nav/Explore $(arg manager)"
+        output="screen">
+    <param name="time_limit" value="$(arg explore_time_limit)"/>
+    <remap from="move_base" to="$(arg name)"/>
   </node>
 </launch>

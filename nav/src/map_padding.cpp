@@ -7,6 +7,12 @@ namespace wheelchair_nav {
 
 using wheelchair_hw::OccupancyGrid;
 
+bool holdsWithMargin(const OccupancyGrid& map, double x, double y, double margin) {
+  const double res = map.resolution();
+  return x - margin >= map.originX() && y - margin >= map.originY() && x + margin <= map.originX() + map.width() * res &&
+         y + margin <= map.originY() + map.height() * res;
+}
+
 OccupancyGrid padToInclude(const OccupancyGrid& map, double x, double y, double margin) {
   const double res = map.resolution();
   const double x0 = std::min(map.originX(), x - margin), y0 = std::min(map.originY(), y - margin);

@@ -150,7 +150,8 @@ PurePursuitController::Output PurePursuitController::compute(const Pose2D& pose,
   const double angle = std::atan2(local.y, local.x);
 
   VelocityCommand wanted;
-  if (std::fabs(angle) > o.rotate_to_heading_angle) {
+  const bool on_the_spot = std::fabs(angle) > o.rotate_to_heading_angle;
+  if (on_the_spot) {
     wanted = {0.0, std::copysign(o.max_angular_velocity, angle)};
   } else {
     const double l2 = local.x * local.x + local.y * local.y;
@@ -183,6 +184,17 @@ PurePursuitController::Output PurePursuitController::compute(const Pose2D& pose,
   out.command = limitAcceleration(wanted, current, dt);
   const double carrot = std::hypot(local.x, local.y);
   if (costmap && arcCollides(pose, out.command, std::max(carrot, costmap->resolution()), *costmap)) {
+    // Too near a wall to turn on the spot: turn on the tightest forward arc
+    // instead, when that is clear for a while (it leads away from the wall).
+    if (on_the_spot) {
+      const double w = std::copysign(o.max_angular_velocity, angle);
+      const VelocityCommand arc = limitAcceleration({o.max_angular_velocity * o.regulated_min_radius_m, w}, current, dt);
+      if (!arcCollides(pose, arc, 0.5, *costmap)) {
+        out.command = arc;
+        out.status = Status::kFollowing;
+        return out;
+      }
+    }
     out.status = Status::kBlocked;
     out.reason = "obstacle on the path ahead";
     out.command = limitAcceleration({}, current, dt);

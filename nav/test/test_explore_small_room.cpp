@@ -1,5 +1,5 @@
 // Checks the exploration of the small room from outside (explore_small_room.test):
-// the MoveBase nodelet reports that no frontier is left, SLAM's /map then shows
+// the Explore nodelet reports that no frontier is left, SLAM's /map then shows
 // the room's free floor, and the chair never touched a wall on the way (the
 // simulator's ground truth stays inside the room, clear of its walls). Then
 // the MoveBase action, as a move_base client uses it: a goal in the room
@@ -23,7 +23,7 @@ namespace {
 
 TEST(ExploreSmallRoom, ExploresUntilNoFrontierIsLeft) {
   ros::NodeHandle nh, pnh("~");
-  const std::string status_topic = pnh.param<std::string>("status_topic", "/move_base/nav_status");
+  const std::string status_topic = pnh.param<std::string>("status_topic", "/explore/status");
   std::mutex mutex;
   std::vector<std::string> statuses;
   nav_msgs::OccupancyGrid map;

@@ -12,7 +12,9 @@ using wheelchair_hw::OccupancyGrid;
 TEST(MapPadding, GrowsToHoldThePointWithItsMargin) {
   OccupancyGrid map(10, 10, 0.1, 1.0, 2.0, OccupancyGrid::kFree);
   map.set(3, 4, OccupancyGrid::kOccupied);
-  const OccupancyGrid out = padToInclude(map, 0.0, 2.5, 0.5);  // 1 m left of the map
+  EXPECT_FALSE(holdsWithMargin(map, 0.0, 2.5, 0.5));  // 1 m left of the map
+  const OccupancyGrid out = padToInclude(map, 0.0, 2.5, 0.5);
+  EXPECT_TRUE(holdsWithMargin(out, 0.0, 2.5, 0.5));
   EXPECT_NEAR(out.originX(), -0.5, 1e-9);
   EXPECT_NEAR(out.originY(), 2.0, 1e-9);
   EXPECT_EQ(out.width(), 25);
@@ -27,6 +29,8 @@ TEST(MapPadding, GrowsToHoldThePointWithItsMargin) {
 
 TEST(MapPadding, LeavesAMapThatAlreadyHoldsThePoint) {
   OccupancyGrid map(40, 40, 0.05, 0.0, 0.0, OccupancyGrid::kFree);
+  EXPECT_TRUE(holdsWithMargin(map, 1.0, 1.0, 0.5));
+  EXPECT_FALSE(holdsWithMargin(map, 1.0, 1.0, 1.1));  // the margin reaches past the edge
   const OccupancyGrid out = padToInclude(map, 1.0, 1.0, 0.5);
   EXPECT_EQ(out.width(), 40);
   EXPECT_EQ(out.height(), 40);

@@ -104,6 +104,20 @@ TEST(PurePursuitController, TurnsOnTheSpotForAPathBehindIt) {
   EXPECT_EQ(r.collisions, 0);
 }
 
+// Beside the wall (its cells end at y = 0.1), too near to turn on the spot (the
+// rear corner would sweep to y = 0.05), with the goal to the left: the chair
+// turns on a forward arc instead, away from the wall.
+TEST(PurePursuitController, TurnsOnAnArcWhereItCannotTurnOnTheSpot) {
+  const OccupancyGrid map = roomWithDoor();
+  Costmap costmap(map);
+  const Pose2D start{3.0, 0.65, 0.0}, goal{3.0, 3.0, M_PI / 2};
+  ASSERT_FALSE(costmap.footprintInCollision(start));
+  ASSERT_TRUE(costmap.footprintInCollision({3.0, 0.65, 1.0}));  // half way round on the spot
+  const DriveResult r = drive(map, costmap, start, goal, 60.0);
+  ASSERT_TRUE(r.reached) << "ended at " << r.end.x << ", " << r.end.y;
+  EXPECT_EQ(r.collisions, 0);
+}
+
 TEST(PurePursuitController, StopsInFrontOfAnObstacleOnThePath) {
   const OccupancyGrid map = roomWithDoor();
   Costmap costmap(map);

@@ -1,21 +1,127 @@
 // explore: frontier exploration of a simulated world in lockstep (simulator,
 // SLAM backend, costmap, explorer, navigator in one process). Prints the
-// coverage as it goes and one JSON line at the end; with --out, writes the
-// SLAM map there (map_server YAML + PGM).
+// coverage as it goes and one JSON line at the end (coverage, SLAM errors
+// against the ground truth, CPU and memory). Exit 2 on bad input.
 //
 //   explore [--world NAME] [--slam BACKEND] [--slam-config YAML] [--time-limit S]
-//           [--seed N] [--planner grid|ompl] [--out BASE]
+//           [--seed N] [--planner grid|ompl] [--max-range M] [--sensors YAML] [--out DIR]
+//
+// With --out, DIR gets the SLAM map (map.yaml/.pgm, map.png), path.png (SLAM,
+// ground truth, odometry), the trajectories in the world frame as TUM files
+// (trajectory.tum: the backend's revised one, trajectory_online.tum,
+// ground_truth.tum, odometry.tum), the drive as route.yaml + cmd_vel.txt (a
+// wheelchair_sim cmd_vel_replay circuit: run_circuit replays it bit for bit)
+// with sensors.yaml, coverage.csv, resources.csv and metrics.json.
 #include <cstdio>
 #include <cstdlib>
 #include <string>
 
+#include "slam_plugins/ate.h"
+#include "slam_plugins/global_error.h"
+#include "slam_plugins/mrpt_backends.h"
+#include "slam_plugins/relative_error.h"
+#include "slam_plugins/resource_sampler.h"
+#include "slam_plugins/trajectory.h"
+#include "wheelchair_hw/atomic_file.h"
 #include "wheelchair_hw/json_object.h"
+#include "wheelchair_hw/make_directories.h"
 #include "wheelchair_hw/map_file.h"
+#include "wheelchair_hw/map_picture.h"
+#include "wheelchair_hw/sensor_config.h"
+#include "wheelchair_hw/tum_file.h"
 #include "wheelchair_hw/usage_error.h"
 #include "wheelchair_nav/exploration_run.h"
 
+namespace {
+
+using wheelchair_hw::JsonObject;
+using wheelchair_hw::StampedPose;
+using wheelchair_nav::ExplorationRun;
+
+std::vector<StampedPose> inWorld(const std::vector<StampedPose>& poses, const wheelchair_hw::Pose2D& start) {
+  std::vector<StampedPose> out = poses;
+  for (StampedPose& p : out) p.pose = start * p.pose;
+  return out;
+}
+
+struct Scores {
+  slam_plugins::RelativeErrorResult rpe, rpe_online;
+  slam_plugins::GlobalErrorResult global;
+  slam_plugins::AteResult ate;
+};
+
+// The dissertation's metrics in the world frame (the SLAM map frame sits at the
+// true start, so no alignment): relative errors every 0.5 s of ground truth,
+// global error per axis, and ATE.
+Scores score(const ExplorationRun::Result& r) {
+  Scores s;
+  const slam_plugins::Trajectory truth(inWorld(r.truth, r.start));
+  const slam_plugins::Trajectory revised(inWorld(r.slam_revised, r.start));
+  const slam_plugins::Trajectory online(inWorld(r.slam_online, r.start));
+  if (r.slam_revised.empty() || r.truth.empty()) return s;
+  const slam_plugins::RelativeError relative;
+  s.rpe = relative.evaluate(truth, revised);
+  s.rpe_online = relative.evaluate(truth, online);
+  s.global = slam_plugins::GlobalError().evaluate(truth, revised);
+  s.ate = slam_plugins::AbsoluteTrajectoryError().evaluate(truth, revised);
+  return s;
+}
+
+void writeOutputs(const std::string& dir, const ExplorationRun::Result& r, const std::string& metrics,
+                  const slam_plugins::ResourceSampler& sampler) {
+  wheelchair_hw::makeDirectories(dir);
+  const std::string base = dir + "/";
+  if (r.map.width() > 0) {
+    wheelchair_hw::MapFile::save(r.map, base + "map");
+    wheelchair_hw::MapPicture(r.map).write(base + "map.png");
+    wheelchair_hw::MapPicture path(r.map);  // in the SLAM map frame
+    path.drawPath(r.odometry, wheelchair_hw::MapPicture::kOdometry);
+    path.drawPath(r.truth, wheelchair_hw::MapPicture::kGroundTruth);
+    path.drawPath(r.slam_revised, wheelchair_hw::MapPicture::kSlam);
+    path.write(base + "path.png");
+  }
+  wheelchair_hw::TumFile::write(base + "trajectory.tum", inWorld(r.slam_revised, r.start));
+  wheelchair_hw::TumFile::write(base + "trajectory_online.tum", inWorld(r.slam_online, r.start));
+  wheelchair_hw::TumFile::write(base + "ground_truth.tum", inWorld(r.truth, r.start));
+  wheelchair_hw::TumFile::write(base + "odometry.tum", inWorld(r.odometry, r.start));
+  std::string commands = "# time linear angular: each holds until the next (simulated s, m/s, rad/s)\n";
+  char line[96];
+  for (const ExplorationRun::Command& c : r.commands) {
+    std::snprintf(line, sizeof line, "%.10f %.17g %.17g\n", c.t, c.command.linear, c.command.angular);
+    commands += line;
+  }
+  if (r.commands.empty()) commands += "0 0 0\n";
+  wheelchair_hw::AtomicFile::write(base + "cmd_vel.txt", commands);
+  char route[256];
+  std::snprintf(route, sizeof route,
+                "# The exploration's drive, for run_circuit --circuit (same world, sensors.yaml, noise and seed).\n"
+                "type: cmd_vel_replay\nname: recorded_route\nstart: [%.17g, %.17g, %.17g]\nfile: cmd_vel.txt\n",
+                r.start.x, r.start.y, r.start.theta);
+  wheelchair_hw::AtomicFile::write(base + "route.yaml", route);
+  wheelchair_hw::AtomicFile::write(base + "sensors.yaml", wheelchair_hw::SensorConfig::toYaml(r.sensors));
+  std::string coverage = "t_s,coverage\n";
+  for (const auto& c : r.coverage_curve) {
+    std::snprintf(line, sizeof line, "%.1f,%.5f\n", c.t, c.share);
+    coverage += line;
+  }
+  wheelchair_hw::AtomicFile::write(base + "coverage.csv", coverage);
+  sampler.writeCsv(base + "resources.csv");
+  wheelchair_hw::AtomicFile::write(base + "metrics.json", metrics + "\n");
+}
+
+double number(const std::string& flag, const std::string& v) {
+  char* end = nullptr;
+  const double x = std::strtod(v.c_str(), &end);
+  if (v.empty() || *end != '\0' || !std::isfinite(x) || x <= 0.0) {
+    throw wheelchair_hw::UsageError(flag + ": '" + v + "' is not a finite number > 0");
+  }
+  return x;
+}
+
+}  // namespace
+
 int main(int argc, char** argv) {
-  wheelchair_nav::ExplorationRun::Options o;
+  ExplorationRun::Options o;
   o.slam.plugin = "particle_filter";
   std::string out;
   o.log = [](double t, const std::string& what) { std::fprintf(stderr, "t %7.1f s  %s\n", t, what.c_str()); };
@@ -27,10 +133,10 @@ int main(int argc, char** argv) {
       if (k == "--world") o.world = v;
       else if (k == "--slam") o.slam.plugin = v;
       else if (k == "--slam-config") o.slam = slam_plugins::SlamConfig::load(v);
-      else if (k == "--time-limit") {
-        o.time_limit_s = std::atof(v.c_str());
-        if (!(o.time_limit_s > 0.0)) throw wheelchair_hw::UsageError("--time-limit: must be > 0 s");
-      } else if (k == "--seed") o.seed = std::strtoull(v.c_str(), nullptr, 10);
+      else if (k == "--time-limit") o.time_limit_s = number(k, v);
+      else if (k == "--max-range") o.max_range_m = number(k, v);
+      else if (k == "--sensors") o.sensors = v;
+      else if (k == "--seed") o.seed = std::strtoull(v.c_str(), nullptr, 10);
       else if (k == "--planner") {
         if (v != "grid" && v != "ompl") throw wheelchair_hw::UsageError("--planner: grid or ompl");
         o.navigator.use_grid_planner = v == "grid";
@@ -41,20 +147,44 @@ int main(int argc, char** argv) {
     std::fprintf(stderr, "explore: %s\n", e.what());
     return 2;
   }
-  wheelchair_nav::ExplorationRun::Result r;
+  slam_plugins::MrptBackends::registerAll();
+  slam_plugins::ResourceSampler sampler;
+  ExplorationRun::Result r;
   try {
-    r = wheelchair_nav::ExplorationRun(o).run();
+    sampler.start();
+    r = ExplorationRun(o).run();
+    sampler.stop();
   } catch (const std::exception& e) {
     std::fprintf(stderr, "explore: %s\n", e.what());
     return 2;
   }
   for (const auto& s : r.coverage_curve) std::fprintf(stderr, "t %7.1f s  coverage %5.1f%%\n", s.t, 100.0 * s.share);
-  if (!out.empty()) wheelchair_hw::MapFile::save(r.map, out);
-  wheelchair_hw::JsonObject j;
+  const Scores s = score(r);
+  JsonObject j;
   j.add("bench", "exploration").add("world", o.world).add("slam", o.slam.plugin).add("finish", r.finish);
   j.add("coverage", r.coverage, "%.4f").add("time_to_95_s", r.time_to_95_s, "%.1f").add("sim_s", r.sim_s, "%.1f");
   j.add("wall_s", r.wall_s, "%.2f").add("goals", r.goals).add("goals_reached", r.goals_reached);
   j.add("goals_aborted", r.goals_aborted).add("collisions", r.collisions);
+  j.add("trans_mean", s.rpe.trans.mean, "%.6g").add("trans_std", s.rpe.trans.std, "%.6g");
+  j.add("rot_mean_deg", s.rpe.rot.mean, "%.6g").add("rot_std_deg", s.rpe.rot.std, "%.6g");
+  j.add("global_x_mean", s.global.x.mean, "%.6g").add("global_x_std", s.global.x.std, "%.6g");
+  j.add("global_y_mean", s.global.y.mean, "%.6g").add("global_y_std", s.global.y.std, "%.6g");
+  j.add("ate_rmse", s.ate.aligned.rmse, "%.6g").add("ate_rmse_unaligned", s.ate.unaligned.rmse, "%.6g");
+  j.add("mean_cpu_percent", sampler.meanCpuPercent(), "%.1f").add("peak_rss_mb", sampler.peakRssMb(), "%.1f");
+  j.add("backend_memory_mb", r.slam_cost.memory_bytes / 1048576.0, "%.1f");
+  if (!out.empty()) {
+    JsonObject full;
+    full.addRaw("summary", j.str());
+    full.addRaw("rpe", s.rpe.json().str()).addRaw("rpe_online", s.rpe_online.json().str());
+    full.addRaw("global", s.global.json().str()).addRaw("ate", s.ate.json().str());
+    full.addRaw("resources", sampler.summaryJson().str());
+    try {
+      writeOutputs(out, r, full.str(), sampler);
+    } catch (const std::exception& e) {
+      std::fprintf(stderr, "explore: %s\n", e.what());
+      return 1;
+    }
+  }
   std::printf("%s\n", j.str().c_str());
   return 0;
 }

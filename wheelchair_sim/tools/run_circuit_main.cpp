@@ -39,6 +39,7 @@
 #include "wheelchair_hw/stamped_pose.h"
 #include "wheelchair_hw/urdf_writer.h"
 #include "wheelchair_sim/circuit_runner.h"
+#include "wheelchair_hw/make_directories.h"
 #include "wheelchair_hw/map_picture.h"
 #include "wheelchair_sim/simulation_setup.h"
 #include "wheelchair_hw/tum_file.h"
@@ -131,22 +132,6 @@ Arguments parseArguments(int argc, char** argv) {
   }
   if (a.out.empty()) throw UsageError("--out DIR is required");
   return a;
-}
-
-void makeDirectories(const std::string& dir) {
-  std::string path;
-  std::stringstream parts(dir);
-  std::string part;
-  if (!dir.empty() && dir[0] == '/') path = "/";
-  while (std::getline(parts, part, '/')) {
-    if (part.empty()) continue;
-    path += part + "/";
-    if (::mkdir(path.c_str(), 0755) != 0 && errno != EEXIST) {
-      throw std::runtime_error(dir + ": cannot create directory: " + std::strerror(errno));
-    }
-  }
-  struct stat st;
-  if (::stat(dir.c_str(), &st) != 0 || !S_ISDIR(st.st_mode)) throw std::runtime_error(dir + ": not a directory");
 }
 
 // Writes the run into a bag as it happens and keeps both trajectories.
@@ -242,7 +227,7 @@ int run(const Arguments& args) {
   wheelchair_sim::Circuit& circuit = *setup->circuit();
 
   // 2. Run, recording into a temporary bag.
-  makeDirectories(args.out);
+  wheelchair_hw::makeDirectories(args.out);
   const std::string dir = args.out + "/";
   const std::string suffix = ".tmp." + std::to_string(::getpid());
   const std::string bag_tmp = dir + "run.bag" + suffix;

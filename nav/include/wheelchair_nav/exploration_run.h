@@ -6,7 +6,9 @@
 #include <vector>
 
 #include "slam_plugins/slam_config.h"
+#include "slam_plugins/slam_backend.h"
 #include "wheelchair_hw/occupancy_grid.h"
+#include "wheelchair_hw/sensor_mount.h"
 #include "wheelchair_hw/stamped_pose.h"
 #include "wheelchair_nav/explorer.h"
 #include "wheelchair_nav/navigator.h"
@@ -23,6 +25,7 @@ class ExplorationRun {
   struct Options {
     std::string world = "small_room";  // name or file (wheelchair_sim::WorldLoader)
     std::string sensors;                // sensor YAML; "" the default front LiDAR
+    double max_range_m = 0.0;           // > 0: every sensor's and SLAM's max range
     std::string noise = "thesis";
     uint64_t seed = 1;
     slam_plugins::SlamConfig slam;      // backend and its settings
@@ -42,8 +45,15 @@ class ExplorationRun {
     double share = 0.0;  // of the reachable free area, mapped free
   };
 
+  struct Command {
+    double t = 0.0;  // simulated s: holds from here until the next
+    wheelchair_hw::VelocityCommand command;
+  };
+
   struct Result {
     std::string world_file;
+    wheelchair_hw::Pose2D start;                     // in the world: the SLAM map frame's origin
+    std::vector<wheelchair_hw::SensorMount> sensors;  // as simulated
     std::string finish;  // "no frontier left", "time limit", ...
     double sim_s = 0.0;
     double wall_s = 0.0;
@@ -54,6 +64,9 @@ class ExplorationRun {
     std::size_t reachable_cells = 0;
     wheelchair_hw::OccupancyGrid map;  // SLAM's, at the end
     std::vector<wheelchair_hw::StampedPose> slam_online, truth, odometry;  // in the SLAM map frame
+    std::vector<wheelchair_hw::StampedPose> slam_revised;  // the backend's trajectory at the end
+    std::vector<Command> commands;  // the drive, to replay it (wheelchair_sim's cmd_vel_replay)
+    slam_plugins::CostSummary slam_cost;
   };
 
   explicit ExplorationRun(Options options) : options_(std::move(options)) {}

@@ -9,4 +9,7 @@ namespace wheelchair_nav {
 // hold the chair itself (a forward-looking LiDAR does not see under it).
 wheelchair_hw::OccupancyGrid padToInclude(const wheelchair_hw::OccupancyGrid& map, double x, double y, double margin);
 
+// Whether the map already holds that margin round (x, y): padToInclude would not change it.
+bool holdsWithMargin(const wheelchair_hw::OccupancyGrid& map, double x, double y, double margin);
+
 }  // namespace wheelchair_nav

@@ -7,6 +7,7 @@
 #include <memory>
 
 #include "slam_plugins/backend_registry.h"
+#include "wheelchair_hw/sensor_config.h"
 #include "wheelchair_nav/map_padding.h"
 #include "wheelchair_sim/simulation_setup.h"
 
@@ -81,6 +82,12 @@ ExplorationRun::Result ExplorationRun::run() const {
   wheelchair_sim::SimulationSetup::Options so;
   so.world = o.world;
   so.sensors = o.sensors;
+  if (o.max_range_m > 0.0) {
+    const wheelchair_hw::WheelchairModel model;
+    so.mounts = o.sensors.empty() ? wheelchair_hw::SensorConfig::defaults(model)
+                                  : wheelchair_hw::SensorConfig::load(o.sensors, model);
+    for (wheelchair_hw::SensorMount& m : so.mounts) m.max_range = o.max_range_m;
+  }
   so.noise = o.noise;
   so.seed = o.seed;
   wheelchair_sim::SimulationSetup setup(so);
@@ -88,10 +95,14 @@ ExplorationRun::Result ExplorationRun::run() const {
   const Pose2D start = setup.start();
 
   std::unique_ptr<slam_plugins::SlamBackend> slam = slam_plugins::BackendRegistry::create(o.slam.plugin);
-  slam->configure(o.slam);
+  slam_plugins::SlamConfig slam_config = o.slam;
+  if (o.max_range_m > 0.0) slam_config.options.max_range = o.max_range_m;
+  slam->configure(slam_config);
 
   Result r;
   r.world_file = setup.worldFile();
+  r.start = start;
+  r.sensors = sim.sensors();
   const OccupancyGrid& world = setup.world()->referenceMap();
   const std::vector<uint8_t> reachable = reachableFree(world, start);
   for (uint8_t v : reachable) r.reachable_cells += v;
@@ -193,6 +204,10 @@ ExplorationRun::Result ExplorationRun::run() const {
     }
     const Navigator::Output nav = navigator.update(pose, t, sim.odometryVelocity(), t, o.control_period_s, *costmap);
     command = nav.command;
+    if (r.commands.empty() || r.commands.back().command.linear != command.linear ||
+        r.commands.back().command.angular != command.angular) {
+      r.commands.push_back({t, command});
+    }
     if (o.log && nav.state != last_state) {
       const Pose2D truth = to_map * sim.groundTruth();
       char where[96];
@@ -205,6 +220,8 @@ ExplorationRun::Result ExplorationRun::run() const {
   }
   if (r.finish.empty()) r.finish = "time limit";
   map = slam->map();
+  r.slam_revised = slam->trajectory();
+  r.slam_cost = slam->cost();
   sampleCoverage(sim.time());
   r.map = map;
   r.sim_s = sim.time();

@@ -1,16 +1,16 @@
-// The MoveBase nodelet: the Navigator (and, with ~explore, the Explorer) on
-// the SLAM map, the live scans and tf, as move_base offers it.
+// The MoveBase nodelet: the Navigator on the SLAM map, the live scans and tf,
+// as move_base offers it (the Explore nodelet sends it exploration goals).
 //
 // Subscribes  map (nav_msgs/OccupancyGrid), ~scan_topics (sensor_msgs/LaserScan),
 //             odom (nav_msgs/Odometry: the velocity), move_base_simple/goal
 //             (geometry_msgs/PoseStamped, in the map frame)
 // Action      move_base (move_base_msgs/MoveBase): succeeded, or aborted with the reason
 // Publishes   cmd_vel (geometry_msgs/Twist) at ~controller_frequency, ~plan (nav_msgs/Path),
-//             ~nav_status (std_msgs/String, latched: the navigator's state and reason;
-//             "exploration done: ..." when ~explore has finished)
+//             ~nav_status (std_msgs/String, latched: the navigator's state and reason)
 // Parameters  ~planner ompl | grid (default ompl), ~global_frame (map), ~base_frame
 //             (base_link), ~controller_frequency (10 Hz), ~scan_topics ([laser/scan]),
-//             ~explore (false), ~explore_time_limit (0 s: none), ~stale_pose (0.5 s)
+//             ~allow_unknown (false: plan through known free space only; true for
+//             exploration, whose goals lie at the edge of the map), ~stale_pose (0.5 s)
 // A pose older than ~stale_pose (tf) stops the chair; no map yet: no motion.
 #include <actionlib/server/simple_action_server.h>
 #include <geometry_msgs/PoseStamped.h>
@@ -36,7 +36,6 @@
 
 #include "wheelchair_hw/ros_conversions.h"
 #include "wheelchair_nav/costmap.h"
-#include "wheelchair_nav/explorer.h"
 #include "wheelchair_nav/map_padding.h"
 #include "wheelchair_nav/navigator.h"
 
@@ -69,7 +68,6 @@ class MoveBaseNodelet : public nodelet::Nodelet {
 
   std::mutex mutex_;
   std::unique_ptr<Navigator> navigator_;
-  std::unique_ptr<Explorer> explorer_;
   std::unique_ptr<Costmap> costmap_;
   wheelchair_hw::OccupancyGrid map_;
   std::map<std::string, Costmap::Observation> observations_;  // per scan frame, newest
@@ -77,7 +75,6 @@ class MoveBaseNodelet : public nodelet::Nodelet {
   std::string global_frame_ = "map", base_frame_ = "base_link";
   double stale_pose_s_ = 0.5;
   double period_s_ = 0.1;
-  bool explore_ = false;
   bool has_goal_ = false;
   bool action_goal_ = false;  // the current goal came through the action
   bool moving_ = false;       // cmd_vel sent since the last stop
@@ -100,11 +97,9 @@ void MoveBaseNodelet::onInit() {
     NODELET_ERROR("MoveBase: ~planner: unknown value '%s' (ompl, grid); using ompl", planner.c_str());
   }
   no.use_grid_planner = planner == "grid";
-  explore_ = pnh.param("explore", false);
-  if (explore_) {
-    no.grid.allow_unknown = true;
-    no.planner.allow_unknown = true;
-  }
+  const bool allow_unknown = pnh.param("allow_unknown", false);
+  no.grid.allow_unknown = allow_unknown;
+  no.planner.allow_unknown = allow_unknown;
   stale_pose_s_ = pnh.param("stale_pose", 0.5);
   no.stale_pose_s = stale_pose_s_;
   global_frame_ = pnh.param<std::string>("global_frame", global_frame_);
@@ -115,11 +110,8 @@ void MoveBaseNodelet::onInit() {
   } else {
     period_s_ = 1.0 / rate;
   }
-  Explorer::Options eo;
-  eo.time_limit_s = pnh.param("explore_time_limit", 0.0);
   try {
     navigator_ = std::make_unique<Navigator>(no);
-    explorer_ = std::make_unique<Explorer>(eo);
   } catch (const std::exception& e) {
     NODELET_ERROR("MoveBase: %s", e.what());
     return;
@@ -141,8 +133,9 @@ void MoveBaseNodelet::onInit() {
   server_->registerPreemptCallback(boost::bind(&MoveBaseNodelet::onPreempt, this));
   server_->start();
   timer_ = nh.createTimer(ros::Duration(period_s_), &MoveBaseNodelet::onTimer, this);
-  publishStatus(explore_ ? "exploring: waiting for the map" : "idle: waiting for a goal");
-  NODELET_INFO("MoveBase: %s planner, %g Hz%s", planner.c_str(), 1.0 / period_s_, explore_ ? ", exploring" : "");
+  publishStatus("idle: waiting for a goal");
+  NODELET_INFO("MoveBase: %s planner, %g Hz%s", planner.c_str(), 1.0 / period_s_,
+               allow_unknown ? ", plans through unknown space" : "");
 }
 
 void MoveBaseNodelet::publishStatus(const std::string& text) {
@@ -297,25 +290,11 @@ void MoveBaseNodelet::onTimer(const ros::TimerEvent&) {
     return;
   }
   // The chair off the map's edge (the map came before tf, or has not grown
-  // since): grow it, so that the planners and the explorer have the chair on it.
-  const double margin = 2.0, res = map_.resolution();
-  if (pose.x - margin < map_.originX() || pose.y - margin < map_.originY() ||
-      pose.x + margin > map_.originX() + map_.width() * res || pose.y + margin > map_.originY() + map_.height() * res) {
+  // since): grow it, so that the planners have the chair on it.
+  const double margin = 2.0;
+  if (!holdsWithMargin(map_, pose.x, pose.y, margin)) {
     map_ = padToInclude(map_, pose.x, pose.y, margin);
     costmap_->setMap(map_);
-  }
-  if (explore_ && !explorer_->done()) {
-    const Explorer::Decision d =
-        explorer_->update(map_, *costmap_, pose, now, has_goal_ ? navigator_->state() : Navigator::State::kIdle);
-    if (d.kind == Explorer::Decision::Kind::kDone) {
-      navigator_->cancel();
-      has_goal_ = false;
-      publishStatus("exploration done: " + d.reason);
-      NODELET_INFO("MoveBase: exploration done: %s", d.reason.c_str());
-    } else if (d.kind == Explorer::Decision::Kind::kNewGoal) {
-      startGoal(d.goal);
-      has_goal_ = true;  // an abort is the explorer's to see
-    }
   }
   if (!has_goal_) {
     if (moving_) cmd_pub_.publish(geometry_msgs::Twist());
@@ -331,7 +310,7 @@ void MoveBaseNodelet::onTimer(const ros::TimerEvent&) {
   const std::string state = Navigator::stateName(out.state);
   publishStatus(out.reason.empty() ? state : state + ": " + out.reason);
   if (out.state == Navigator::State::kSucceeded || out.state == Navigator::State::kAborted) {
-    if (!explore_) has_goal_ = false;
+    has_goal_ = false;
     if (action_goal_ && server_->isActive()) {
       if (out.state == Navigator::State::kSucceeded) {
         server_->setSucceeded();

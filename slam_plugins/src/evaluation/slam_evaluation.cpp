@@ -14,6 +14,7 @@
 #include "slam_plugins/trajectory.h"
 #include "wheelchair_hw/atomic_file.h"
 #include "wheelchair_hw/json_object.h"
+#include "wheelchair_hw/make_directories.h"
 #include "wheelchair_hw/map_file.h"
 #include "wheelchair_hw/map_picture.h"
 #include "wheelchair_hw/tum_file.h"
@@ -32,20 +33,6 @@ double processCpuSeconds() {
   return seconds(usage.ru_utime) + seconds(usage.ru_stime);
 }
 
-void makeDirectories(const std::string& dir) {
-  std::string path;
-  std::size_t start = 0;
-  while (start <= dir.size()) {
-    const std::size_t slash = dir.find('/', start);
-    path = dir.substr(0, slash == std::string::npos ? dir.size() : slash);
-    if (!path.empty() && ::mkdir(path.c_str(), 0755) != 0 && errno != EEXIST) {
-      throw std::runtime_error(path + ": cannot create folder: " + std::strerror(errno));
-    }
-    if (slash == std::string::npos) break;
-    start = slash + 1;
-  }
-}
-
 // The headline numbers of a relative error (null when nothing was used).
 void addRelative(JsonObject& j, const RelativeErrorResult& r, const std::string& prefix) {
   j.add(prefix + "trans_mean", r.trans.mean, "%.6g")
@@ -56,7 +43,7 @@ void addRelative(JsonObject& j, const RelativeErrorResult& r, const std::string&
 
 void writeOutputs(const SlamBackend& backend, const Dataset& data, const SlamEvaluation::Result& r,
                   const std::string& dir, const std::string& metrics_json, const std::string& resources_csv) {
-  makeDirectories(dir);
+  wheelchair_hw::makeDirectories(dir);
   const std::string base = dir + "/";
   wheelchair_hw::TumFile::write(base + "trajectory.tum", r.revised);
   wheelchair_hw::TumFile::write(base + "trajectory_online.tum", r.online);

@@ -1,0 +1,188 @@
+// The Explore nodelet: frontier exploration as explore_lite does it, a client
+// of the move_base action (wheelchair_nav/MoveBase, or any move_base).
+//
+// Subscribes  map (nav_msgs/OccupancyGrid: the SLAM map), tf (global_frame -> base_frame)
+// Action      move_base (client): the goals
+// Publishes   ~status (std_msgs/String, latched): "exploring: ...", then
+//             "exploration done: <why>" when no frontier is left or at the time limit
+// Parameters  ~global_frame (map), ~base_frame (base_link), ~frequency (10 Hz: how often
+//             the explorer looks; it reselects every 3 s), ~time_limit (0 s: none),
+//             ~potential_scale (3), ~gain_scale (1), ~min_frontier_size (0.5 m),
+//             ~progress_timeout (30 s: a goal not approached in this long is blacklisted)
+#include <actionlib/client/simple_action_client.h>
+#include <move_base_msgs/MoveBaseAction.h>
+#include <nav_msgs/OccupancyGrid.h>
+#include <nodelet/nodelet.h>
+#include <pluginlib/class_list_macros.hpp>
+#include <ros/ros.h>
+#include <std_msgs/String.h>
+#include <tf2_ros/buffer.h>
+#include <tf2_ros/transform_listener.h>
+
+#include <memory>
+#include <mutex>
+#include <string>
+
+#include "wheelchair_hw/ros_conversions.h"
+#include "wheelchair_nav/costmap.h"
+#include "wheelchair_nav/explorer.h"
+#include "wheelchair_nav/map_padding.h"
+
+namespace wheelchair_nav {
+
+using wheelchair_hw::Pose2D;
+
+class ExploreNodelet : public nodelet::Nodelet {
+ private:
+  using Client = actionlib::SimpleActionClient<move_base_msgs::MoveBaseAction>;
+
+  void onInit() override;
+  void onMap(const nav_msgs::OccupancyGrid::ConstPtr& msg);
+  void onTimer(const ros::TimerEvent&);
+  bool lookupPose(Pose2D& pose);
+  Navigator::State goalState();
+  void publishStatus(const std::string& text);
+
+  std::mutex mutex_;
+  std::unique_ptr<Explorer> explorer_;
+  std::unique_ptr<Costmap> costmap_;
+  wheelchair_hw::OccupancyGrid map_;
+  bool has_map_ = false;
+  bool goal_sent_ = false;
+  std::string global_frame_ = "map", base_frame_ = "base_link";
+  std::string last_status_;
+
+  std::unique_ptr<tf2_ros::Buffer> tf_;
+  std::unique_ptr<tf2_ros::TransformListener> tf_listener_;
+  std::unique_ptr<Client> client_;
+  ros::Publisher status_pub_;
+  ros::Subscriber map_sub_;
+  ros::Timer timer_;
+};
+
+void ExploreNodelet::onInit() {
+  ros::NodeHandle& nh = getNodeHandle();
+  ros::NodeHandle& pnh = getPrivateNodeHandle();
+  status_pub_ = pnh.advertise<std_msgs::String>("status", 1, true);
+  Explorer::Options o;
+  o.time_limit_s = pnh.param("time_limit", 0.0);
+  o.frontiers.potential_scale = pnh.param("potential_scale", o.frontiers.potential_scale);
+  o.frontiers.gain_scale = pnh.param("gain_scale", o.frontiers.gain_scale);
+  o.frontiers.min_frontier_size = pnh.param("min_frontier_size", o.frontiers.min_frontier_size);
+  o.progress_timeout_s = pnh.param("progress_timeout", o.progress_timeout_s);
+  const double rate = pnh.param("frequency", 10.0);
+  global_frame_ = pnh.param<std::string>("global_frame", global_frame_);
+  base_frame_ = pnh.param<std::string>("base_frame", base_frame_);
+  try {
+    if (!(rate > 0.0 && rate <= 100.0)) throw std::invalid_argument("~frequency must be in (0, 100] Hz");
+    if (!(o.time_limit_s >= 0.0)) throw std::invalid_argument("~time_limit must be >= 0 s");
+    explorer_ = std::make_unique<Explorer>(o);
+  } catch (const std::exception& e) {
+    NODELET_ERROR("Explore: %s; not exploring", e.what());
+    publishStatus(std::string("not exploring: ") + e.what());
+    return;
+  }
+  map_sub_ = nh.subscribe("map", 1, &ExploreNodelet::onMap, this);
+  timer_ = nh.createTimer(ros::Duration(1.0 / rate), &ExploreNodelet::onTimer, this);
+  publishStatus("exploring: waiting for the map and move_base");
+  NODELET_INFO("Explore: goals through %s", nh.resolveName("move_base").c_str());
+}
+
+void ExploreNodelet::publishStatus(const std::string& text) {
+  if (text == last_status_) return;
+  last_status_ = text;
+  std_msgs::String s;
+  s.data = text;
+  status_pub_.publish(s);
+}
+
+void ExploreNodelet::onMap(const nav_msgs::OccupancyGrid::ConstPtr& msg) {
+  wheelchair_hw::OccupancyGrid grid;
+  try {
+    grid = wheelchair_hw::fromOccupancyGridMsg(*msg);
+  } catch (const std::exception& e) {
+    NODELET_WARN_THROTTLE(5.0, "Explore: map dropped: %s", e.what());
+    return;
+  }
+  std::lock_guard<std::mutex> lock(mutex_);  // the timer grows it to hold the chair
+  try {
+    if (!costmap_) {
+      costmap_ = std::make_unique<Costmap>(grid);
+    } else {
+      costmap_->setMap(grid);
+    }
+    map_ = std::move(grid);
+    has_map_ = true;
+  } catch (const std::exception& e) {
+    NODELET_WARN_THROTTLE(5.0, "Explore: map dropped: %s", e.what());
+  }
+}
+
+bool ExploreNodelet::lookupPose(Pose2D& pose) {
+  try {
+    pose = wheelchair_hw::fromTransformMsg(tf_->lookupTransform(global_frame_, base_frame_, ros::Time(0)).transform);
+    return true;
+  } catch (const tf2::TransformException&) {
+    return false;
+  }
+}
+
+// The state of the goal last sent, as the Explorer reads a navigator's.
+Navigator::State ExploreNodelet::goalState() {
+  if (!goal_sent_) return Navigator::State::kIdle;
+  using State = actionlib::SimpleClientGoalState;
+  const State s = client_->getState();
+  if (s == State::SUCCEEDED) return Navigator::State::kSucceeded;
+  if (s == State::PENDING || s == State::ACTIVE) return Navigator::State::kFollowing;
+  return Navigator::State::kAborted;  // aborted, rejected, preempted, recalled, lost
+}
+
+void ExploreNodelet::onTimer(const ros::TimerEvent&) {
+  std::lock_guard<std::mutex> lock(mutex_);
+  // Made here, not in onInit: the action client's constructor waits for a
+  // valid time, and on /clock the simulator that publishes it may load after
+  // this nodelet; tf is listened to from then on too.
+  if (!client_) {
+    client_ = std::make_unique<Client>(getNodeHandle(), "move_base", false);  // our threads spin it
+    tf_ = std::make_unique<tf2_ros::Buffer>();
+    tf_listener_ = std::make_unique<tf2_ros::TransformListener>(*tf_, getNodeHandle());
+  }
+  if (explorer_->done() || !has_map_) return;
+  if (!client_->isServerConnected()) {
+    publishStatus("exploring: waiting for move_base");
+    return;
+  }
+  Pose2D pose;
+  if (!lookupPose(pose)) {
+    publishStatus("exploring: no pose (" + global_frame_ + " -> " + base_frame_ + " is not on tf)");
+    return;
+  }
+  // The chair off the map's edge (the map came before tf, and a chair standing
+  // still gets no new map): grow it, as MoveBase does.
+  if (!holdsWithMargin(map_, pose.x, pose.y, 2.0)) {
+    map_ = padToInclude(map_, pose.x, pose.y, 2.0);
+    costmap_->setMap(map_);
+  }
+  const Explorer::Decision d = explorer_->update(map_, *costmap_, pose, ros::Time::now().toSec(), goalState());
+  if (d.kind == Explorer::Decision::Kind::kDone) {
+    if (goal_sent_ && goalState() == Navigator::State::kFollowing) client_->cancelGoal();
+    publishStatus("exploration done: " + d.reason);
+    NODELET_INFO("Explore: exploration done: %s", d.reason.c_str());
+    return;
+  }
+  if (d.kind == Explorer::Decision::Kind::kNewGoal) {
+    move_base_msgs::MoveBaseGoal goal;
+    goal.target_pose.header.frame_id = global_frame_;
+    goal.target_pose.header.stamp = ros::Time::now();
+    goal.target_pose.pose = wheelchair_hw::toPoseMsg(d.goal);
+    client_->sendGoal(goal);
+    goal_sent_ = true;
+    char text[128];
+    std::snprintf(text, sizeof text, "exploring: goal (%.2f, %.2f), %zu frontiers", d.goal.x, d.goal.y, d.frontiers);
+    publishStatus(text);
+  }
+}
+
+}  // namespace wheelchair_nav
+
+PLUGINLIB_EXPORT_CLASS(wheelchair_nav::ExploreNodelet, nodelet::Nodelet)
