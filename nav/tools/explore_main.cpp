@@ -136,7 +136,13 @@ int main(int argc, char** argv) {
       else if (k == "--time-limit") o.time_limit_s = number(k, v);
       else if (k == "--max-range") o.max_range_m = number(k, v);
       else if (k == "--sensors") o.sensors = v;
-      else if (k == "--seed") o.seed = std::strtoull(v.c_str(), nullptr, 10);
+      else if (k == "--seed") {
+        char* end = nullptr;
+        o.seed = std::strtoull(v.c_str(), &end, 10);
+        if (v.empty() || v[0] == '-' || *end != '\0') {
+          throw wheelchair_hw::UsageError("--seed: '" + v + "' is not a non-negative integer");
+        }
+      }
       else if (k == "--planner") {
         if (v != "grid" && v != "ompl") throw wheelchair_hw::UsageError("--planner: grid or ompl");
         o.navigator.use_grid_planner = v == "grid";
