@@ -44,6 +44,11 @@ TEST(ExploreSmallRoom, ExploresUntilNoFrontierIsLeft) {
     max_x = std::max(max_x, m->pose.pose.position.x);
     max_abs_y = std::max(max_abs_y, std::fabs(m->pose.pose.position.y));
   });
+  nav_msgs::OccupancyGrid costmap;
+  ros::Subscriber s4 = nh.subscribe<nav_msgs::OccupancyGrid>("/move_base/costmap", 1, [&](const nav_msgs::OccupancyGrid::ConstPtr& m) {
+    std::lock_guard<std::mutex> lock(mutex);
+    costmap = *m;
+  });
   const double end = ros::WallTime::now().toSec() + 200.0;
   bool done = false;
   while (!done && ros::WallTime::now().toSec() < end) {
@@ -66,6 +71,17 @@ TEST(ExploreSmallRoom, ExploresUntilNoFrontierIsLeft) {
   RecordProperty("free_m2", std::to_string(free_m2));
   EXPECT_GT(free_m2, 0.9 * 160.0);
   EXPECT_LT(free_m2, 1.05 * 160.0 + 10.0);
+  // MoveBase's costmap for rviz: the map's walls lethal, inflated round them, free in the middle.
+  ASSERT_GT(costmap.info.width, 0u);
+  int lethal = 0, inflated = 0, free_cost = 0;
+  for (int8_t v : costmap.data) {
+    lethal += v == 100;
+    inflated += v > 0 && v < 99;
+    free_cost += v == 0;
+  }
+  EXPECT_GT(lethal, 0);
+  EXPECT_GT(inflated, 0);
+  EXPECT_GT(free_cost * costmap.info.resolution * costmap.info.resolution, 0.5 * 160.0);
   // It moved (the 18 m LiDAR sees most of the room from near the start, so
   // little driving is needed), and stayed off the side walls.
   EXPECT_GT(max_x - min_x, 0.3);

@@ -6,7 +6,9 @@
 //             (geometry_msgs/PoseStamped, in the map frame)
 // Action      move_base (move_base_msgs/MoveBase): succeeded, or aborted with the reason
 // Publishes   cmd_vel (geometry_msgs/Twist) at ~controller_frequency, ~plan (nav_msgs/Path),
-//             ~nav_status (std_msgs/String, latched: the navigator's state and reason)
+//             ~nav_status (std_msgs/String, latched: the navigator's state and reason),
+//             ~costmap (nav_msgs/OccupancyGrid, 1 Hz: 0..98 inflated cost, 99 inscribed,
+//             100 lethal, -1 unknown; for rviz)
 // Parameters  ~planner ompl | grid (default ompl), ~global_frame (map), ~base_frame
 //             (base_link), ~controller_frequency (10 Hz), ~scan_topics ([laser/scan]),
 //             ~allow_unknown (false: plan through known free space only; true for
@@ -65,6 +67,7 @@ class MoveBaseNodelet : public nodelet::Nodelet {
   void startGoal(const Pose2D& goal);  // with mutex_ held
   void publishStatus(const std::string& text);
   void publishPlan();
+  void publishCostmap();
 
   std::mutex mutex_;
   std::unique_ptr<Navigator> navigator_;
@@ -83,7 +86,8 @@ class MoveBaseNodelet : public nodelet::Nodelet {
   std::unique_ptr<tf2_ros::Buffer> tf_;
   std::unique_ptr<tf2_ros::TransformListener> tf_listener_;
   std::unique_ptr<Server> server_;
-  ros::Publisher cmd_pub_, plan_pub_, status_pub_;
+  ros::Publisher cmd_pub_, plan_pub_, status_pub_, costmap_pub_;
+  double last_costmap_ = -1e9;
   std::vector<ros::Subscriber> subs_;
   ros::Timer timer_;
 };
@@ -124,6 +128,7 @@ void MoveBaseNodelet::onInit() {
   cmd_pub_ = nh.advertise<geometry_msgs::Twist>("cmd_vel", 10);
   plan_pub_ = pnh.advertise<nav_msgs::Path>("plan", 1, true);
   status_pub_ = pnh.advertise<std_msgs::String>("nav_status", 1, true);  // ~status is the action's
+  costmap_pub_ = pnh.advertise<nav_msgs::OccupancyGrid>("costmap", 1, true);
   subs_.push_back(nh.subscribe("map", 1, &MoveBaseNodelet::onMap, this));
   subs_.push_back(nh.subscribe("odom", 10, &MoveBaseNodelet::onOdom, this));
   subs_.push_back(nh.subscribe("move_base_simple/goal", 1, &MoveBaseNodelet::onSimpleGoal, this));
@@ -150,6 +155,28 @@ void MoveBaseNodelet::publishPlan() {
   std::vector<wheelchair_hw::StampedPose> poses;
   for (const Pose2D& p : navigator_->path()) poses.push_back({0.0, p});
   plan_pub_.publish(wheelchair_hw::toPath(poses, ros::Time::now(), global_frame_));
+}
+
+void MoveBaseNodelet::publishCostmap() {
+  if (costmap_pub_.getNumSubscribers() == 0) return;
+  auto msg = boost::make_shared<nav_msgs::OccupancyGrid>();
+  msg->header.frame_id = global_frame_;
+  msg->header.stamp = ros::Time::now();
+  msg->info.resolution = costmap_->resolution();
+  msg->info.width = costmap_->width();
+  msg->info.height = costmap_->height();
+  msg->info.origin.position.x = costmap_->originX();
+  msg->info.origin.position.y = costmap_->originY();
+  msg->info.origin.orientation.w = 1.0;
+  msg->data.resize(costmap_->costs().size());
+  for (std::size_t i = 0; i < msg->data.size(); ++i) {
+    const uint8_t c = costmap_->costs()[i];
+    msg->data[i] = c == Costmap::kUnknown ? -1
+                   : c == Costmap::kLethal ? 100
+                   : c == Costmap::kInscribed ? 99
+                                              : static_cast<int8_t>(c * 98 / Costmap::kMaxInflated);
+  }
+  costmap_pub_.publish(msg);
 }
 
 void MoveBaseNodelet::onMap(const nav_msgs::OccupancyGrid::ConstPtr& msg) {
@@ -284,6 +311,10 @@ void MoveBaseNodelet::onTimer(const ros::TimerEvent&) {
   Pose2D pose;
   double stamp = 0.0;
   const double now = ros::Time::now().toSec();
+  if (now - last_costmap_ >= 1.0 || now < last_costmap_) {
+    last_costmap_ = now;
+    publishCostmap();
+  }
   if (!lookupPose(pose, stamp)) {
     if (moving_) cmd_pub_.publish(geometry_msgs::Twist());
     moving_ = false;
