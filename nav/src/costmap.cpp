@@ -408,6 +408,18 @@ void Costmap::cellToWorld(int cx, int cy, double& x, double& y) const {
   y = origin_y_ + (cy + 0.5) * resolution_;
 }
 
+wheelchair_hw::OccupancyGrid Costmap::toOccupancyGrid() const {
+  wheelchair_hw::OccupancyGrid grid(width_, height_, resolution_, origin_x_, origin_y_);
+  for (std::size_t i = 0; i < cost_.size(); ++i) {
+    const uint8_t c = cost_[i];
+    grid.cells()[i] = c == kUnknown ? wheelchair_hw::OccupancyGrid::kUnknown
+                      : c == kLethal ? wheelchair_hw::OccupancyGrid::kOccupied
+                      : c == kInscribed ? 99
+                                        : static_cast<int8_t>(c * 98 / kMaxInflated);
+  }
+  return grid;
+}
+
 uint8_t Costmap::costAt(double x, double y) const {
   int cx, cy;
   return worldToCell(x, y, cx, cy) ? cost_[index(cx, cy)] : kLethal;

@@ -197,6 +197,21 @@ TEST(Costmap, UnknownStaysDistinctByDefault) {
   EXPECT_EQ(cm.cost(59, 10), 0);                    // unknown does not inflate
 }
 
+// For rviz: lethal 100, inscribed 99, inflated scaled into 0..98, unknown -1, on the same grid.
+TEST(Costmap, ToOccupancyGridKeepsTheGridAndScalesTheCosts) {
+  const Costmap cm(halfUnknown());
+  const OccupancyGrid g = cm.toOccupancyGrid();
+  EXPECT_EQ(g.width(), cm.width());
+  EXPECT_EQ(g.height(), cm.height());
+  EXPECT_EQ(g.originX(), cm.originX());
+  EXPECT_EQ(g.resolution(), cm.resolution());
+  EXPECT_EQ(g.at(58, 50), OccupancyGrid::kOccupied);  // the wall
+  EXPECT_EQ(g.at(60, 50), 99);
+  EXPECT_EQ(g.at(80, 50), OccupancyGrid::kUnknown);
+  EXPECT_EQ(g.at(50, 50), expectedCost(0.4) * 98 / Costmap::kMaxInflated);
+  EXPECT_EQ(g.at(59, 10), 0);
+}
+
 TEST(Costmap, UnknownCanBeLethal) {
   Costmap::Options o;
   o.unknown_as = Costmap::UnknownAs::kLethal;

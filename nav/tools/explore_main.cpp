@@ -109,15 +109,6 @@ void writeOutputs(const std::string& dir, const ExplorationRun::Result& r, const
   wheelchair_hw::AtomicFile::write(base + "metrics.json", metrics + "\n");
 }
 
-double number(const std::string& flag, const std::string& v) {
-  char* end = nullptr;
-  const double x = std::strtod(v.c_str(), &end);
-  if (v.empty() || *end != '\0' || !std::isfinite(x) || x <= 0.0) {
-    throw wheelchair_hw::UsageError(flag + ": '" + v + "' is not a finite number > 0");
-  }
-  return x;
-}
-
 }  // namespace
 
 int main(int argc, char** argv) {
@@ -133,16 +124,10 @@ int main(int argc, char** argv) {
       if (k == "--world") o.world = v;
       else if (k == "--slam") o.slam.plugin = v;
       else if (k == "--slam-config") o.slam = slam_plugins::SlamConfig::load(v);
-      else if (k == "--time-limit") o.time_limit_s = number(k, v);
-      else if (k == "--max-range") o.max_range_m = number(k, v);
+      else if (k == "--time-limit") o.time_limit_s = wheelchair_hw::UsageError::positiveNumber(k, v);
+      else if (k == "--max-range") o.max_range_m = wheelchair_hw::UsageError::positiveNumber(k, v);
       else if (k == "--sensors") o.sensors = v;
-      else if (k == "--seed") {
-        char* end = nullptr;
-        o.seed = std::strtoull(v.c_str(), &end, 10);
-        if (v.empty() || v[0] == '-' || *end != '\0') {
-          throw wheelchair_hw::UsageError("--seed: '" + v + "' is not a non-negative integer");
-        }
-      }
+      else if (k == "--seed") o.seed = wheelchair_hw::UsageError::integer(k, v, 0);
       else if (k == "--planner") {
         if (v != "grid" && v != "ompl") throw wheelchair_hw::UsageError("--planner: grid or ompl");
         o.navigator.use_grid_planner = v == "grid";

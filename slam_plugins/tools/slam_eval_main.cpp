@@ -45,15 +45,6 @@ struct Arguments {
   bool list = false;
 };
 
-double positiveNumber(const std::string& flag, const std::string& text) {
-  char* end = nullptr;
-  const double v = std::strtod(text.c_str(), &end);
-  if (text.empty() || *end != '\0' || !std::isfinite(v) || v <= 0.0) {
-    throw UsageError(flag + ": '" + text + "' is not a finite number > 0");
-  }
-  return v;
-}
-
 Arguments parse(int argc, char** argv) {
   Arguments a;
   for (int i = 1; i < argc; ++i) {
@@ -75,14 +66,11 @@ Arguments parse(int argc, char** argv) {
     } else if (arg == "--scan-topic") {
       a.scan_topics.push_back(value());
     } else if (arg == "--max-range") {
-      a.max_range = positiveNumber(arg, value());
+      a.max_range = UsageError::positiveNumber(arg, value());
     } else if (arg == "--threads") {
-      a.threads = static_cast<int>(positiveNumber(arg, value()));
+      a.threads = static_cast<int>(UsageError::positiveNumber(arg, value()));
     } else if (arg == "--seed") {
-      const std::string v = value();
-      char* end = nullptr;
-      a.seed = std::strtoll(v.c_str(), &end, 10);
-      if (v.empty() || *end != '\0' || a.seed < 0) throw UsageError("--seed: '" + v + "' is not a non-negative integer");
+      a.seed = UsageError::integer(arg, value(), 0);
     } else if (arg == "--list-plugins") {
       a.list = true;
     } else if (arg == "-h" || arg == "--help") {

@@ -23,15 +23,14 @@
 #include "wheelchair_sim/carmen_log.h"
 #include "wheelchair_sim/log_world_builder.h"
 #include "wheelchair_hw/map_file.h"
+#include "wheelchair_hw/usage_error.h"
 
 namespace {
 
 constexpr int kBadInput = 2;
 constexpr int kOutputError = 1;
 
-struct UsageError : std::runtime_error {
-  using std::runtime_error::runtime_error;
-};
+using wheelchair_hw::UsageError;
 
 void usage(std::ostream& out) {
   out << "usage: build_world --log FILE.log[.gz] --out BASE [--resolution M] [--max-range M]\n"
@@ -39,15 +38,6 @@ void usage(std::ostream& out) {
          "  the FLASER/ROBOTLASER1 scans of a CARMEN log at their logged (corrected) poses.\n"
          "  --resolution  cell size in metres (default 0.05)\n"
          "  --max-range   readings at or above this many metres count as no return (default 40)\n";
-}
-
-double positiveNumber(const std::string& flag, const std::string& text) {
-  char* end = nullptr;
-  const double v = std::strtod(text.c_str(), &end);
-  if (text.empty() || end != text.c_str() + text.size() || !std::isfinite(v) || v <= 0.0) {
-    throw UsageError(flag + ": '" + text + "' is not a finite number > 0");
-  }
-  return v;
 }
 
 // JSON has no infinity: a non-finite number is written as null.
@@ -81,9 +71,9 @@ int main(int argc, char** argv) {
       } else if (arg == "--out") {
         out_base = value;
       } else if (arg == "--resolution") {
-        options.resolution = positiveNumber(arg, value);
+        options.resolution = UsageError::positiveNumber(arg, value);
       } else {
-        options.max_range = positiveNumber(arg, value);
+        options.max_range = UsageError::positiveNumber(arg, value);
       }
     }
     if (log_path.empty()) throw UsageError("--log is required");

@@ -105,6 +105,9 @@ class Costmap {
   uint8_t costAt(double x, double y) const;
   // Row-major like the map (for publishing).
   const std::vector<uint8_t>& costs() const { return cost_; }
+  // The costs as an occupancy grid for rviz: lethal 100, inscribed 99,
+  // inflated 0..98, unknown -1.
+  wheelchair_hw::OccupancyGrid toOccupancyGrid() const;
   // Distance from a cell's centre to the nearest lethal cell's centre (m),
   // capped at maxObstacleDistance(); 0 off the map.
   double obstacleDistance(int cx, int cy) const;

@@ -159,24 +159,7 @@ void MoveBaseNodelet::publishPlan() {
 
 void MoveBaseNodelet::publishCostmap() {
   if (costmap_pub_.getNumSubscribers() == 0) return;
-  auto msg = boost::make_shared<nav_msgs::OccupancyGrid>();
-  msg->header.frame_id = global_frame_;
-  msg->header.stamp = ros::Time::now();
-  msg->info.resolution = costmap_->resolution();
-  msg->info.width = costmap_->width();
-  msg->info.height = costmap_->height();
-  msg->info.origin.position.x = costmap_->originX();
-  msg->info.origin.position.y = costmap_->originY();
-  msg->info.origin.orientation.w = 1.0;
-  msg->data.resize(costmap_->costs().size());
-  for (std::size_t i = 0; i < msg->data.size(); ++i) {
-    const uint8_t c = costmap_->costs()[i];
-    msg->data[i] = c == Costmap::kUnknown ? -1
-                   : c == Costmap::kLethal ? 100
-                   : c == Costmap::kInscribed ? 99
-                                              : static_cast<int8_t>(c * 98 / Costmap::kMaxInflated);
-  }
-  costmap_pub_.publish(msg);
+  costmap_pub_.publish(wheelchair_hw::toOccupancyGridMsg(costmap_->toOccupancyGrid(), ros::Time::now(), global_frame_));
 }
 
 void MoveBaseNodelet::onMap(const nav_msgs::OccupancyGrid::ConstPtr& msg) {

@@ -1,6 +1,7 @@
 #pragma once
 
 #include <cerrno>
+#include <cmath>
 #include <cstdlib>
 #include <stdexcept>
 #include <string>
@@ -18,6 +19,16 @@ struct UsageError : std::runtime_error {
     const long long v = std::strtoll(text.c_str(), &end, 10);
     if (text.empty() || *end != '\0' || errno != 0 || v < min) {
       throw UsageError(flag + ": '" + text + "' is not an integer >= " + std::to_string(min));
+    }
+    return v;
+  }
+
+  // The finite number `text` given to `flag`, above 0; a UsageError naming both otherwise.
+  static double positiveNumber(const std::string& flag, const std::string& text) {
+    char* end = nullptr;
+    const double v = std::strtod(text.c_str(), &end);
+    if (text.empty() || *end != '\0' || !std::isfinite(v) || v <= 0.0) {
+      throw UsageError(flag + ": '" + text + "' is not a finite number > 0");
     }
     return v;
   }
