@@ -65,6 +65,8 @@ install(TARGETS wheelchair_nav_ompl planner_bench
 if(CATKIN_ENABLE_TESTING)
   catkin_add_gtest(test_ompl_planner test/test_ompl_planner.cpp)
   target_link_libraries(test_ompl_planner wheelchair_nav_ompl gtest_main)
+  catkin_add_gtest(test_explorer test/test_explorer.cpp)
+  target_link_libraries(test_explorer wheelchair_nav_ompl gtest_main)
   catkin_add_gtest(test_navigator test/test_navigator.cpp)
   target_include_directories(test_navigator PRIVATE ${wheelchair_sim_INCLUDE_DIRS})
   target_link_libraries(test_navigator wheelchair_nav_ompl wheelchair_sim_core gtest_main)
@@ -72,7 +74,7 @@ endif()
 # --- end of OMPL planner ---
 
 # --- exploration of a simulated world in lockstep: simulator + SLAM + navigation ---
-add_library(wheelchair_nav_exploration src/exploration/exploration_run.cpp)
+add_library(wheelchair_nav_exploration src/exploration/exploration_run.cpp src/exploration/reachable_area.cpp)
 target_include_directories(wheelchair_nav_exploration PUBLIC ${wheelchair_sim_INCLUDE_DIRS} ${slam_plugins_INCLUDE_DIRS})
 target_link_libraries(wheelchair_nav_exploration wheelchair_nav_ompl wheelchair_sim_core slam_core)
 add_executable(explore tools/explore_main.cpp)

@@ -19,6 +19,7 @@
   <depend>pluginlib</depend>
   <depend>std_msgs</depend>
   <depend>visualization_msgs</depend>
+  <exec_depend>rviz</exec_depend>
   <test_depend>rosunit</test_depend>
   <test_depend>rostest</test_depend>
 

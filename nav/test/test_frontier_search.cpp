@@ -43,7 +43,9 @@ const Pose2D kRobot(0.775, 1.775, 0.0);  // cell (15, 35)
 }  // namespace
 
 TEST(FrontierSearch, FindsBothOpeningsWithSizesAndOrder) {
-  const auto frontiers = FrontierSearch().search(roomWithOpenings(), kRobot);
+  FrontierSearch::Options o;
+  o.potential_scale = 3.0;  // distance weighs most: the near opening first
+  const auto frontiers = FrontierSearch(o).search(roomWithOpenings(), kRobot);
   ASSERT_EQ(frontiers.size(), 2u);  // the 0.3 m opening is below min_frontier_size
   const auto& left = frontiers[0];
   const auto& right = frontiers[1];
@@ -61,6 +63,15 @@ TEST(FrontierSearch, FindsBothOpeningsWithSizesAndOrder) {
   EXPECT_NEAR(right.centroid.y, 32.5 * 0.05, 1e-9);
   EXPECT_NEAR(right.min_distance, 2.3, 1e-9);
   EXPECT_NEAR(right.cost, 3.0 * 2.3 - 1.25, 1e-9);
+}
+
+TEST(FrontierSearch, ByDefaultSizeWeighsMoreThanDistance) {
+  // explore_lite's defaults (potential 3, gain 1, both terms times the 0.05 m resolution):
+  // the 1.25 m opening 2.3 m away beats the 0.6 m one 0.3 m away.
+  const auto frontiers = FrontierSearch().search(roomWithOpenings(), kRobot);
+  ASSERT_EQ(frontiers.size(), 2u);
+  EXPECT_EQ(frontiers[0].size, 25);
+  EXPECT_NEAR(frontiers[0].cost, 0.15 * 2.3 - 1.25, 1e-9);
 }
 
 TEST(FrontierSearch, MinSizeAndScalesChangeTheAnswer) {
@@ -92,7 +103,7 @@ TEST(FrontierSearch, BlacklistedFrontierIsSkipped) {
   EXPECT_FALSE(blacklist.blocks(frontiers[1]));
   const auto left = blacklist.filter(frontiers);
   ASSERT_EQ(left.size(), 1u);
-  EXPECT_EQ(left[0].size, 25);
+  EXPECT_EQ(left[0].size, frontiers[1].size);
   // Near is enough; far is not.
   EXPECT_TRUE(blacklist.contains({frontiers[0].centroid.x + 0.4, frontiers[0].centroid.y}));
   EXPECT_FALSE(blacklist.contains({frontiers[0].centroid.x + 0.6, frontiers[0].centroid.y}));

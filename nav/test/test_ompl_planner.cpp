@@ -54,6 +54,18 @@ TEST(OmplPlanner, OpenRoomGivesANearlyStraightPath) {
   EXPECT_LE(r.time_s, 0.5 + 0.05);
 }
 
+TEST(OmplPlanner, HeadingsBeyondPiArePlannedFor) {
+  // Odometry and SLAM headings need not lie in [-pi, pi]; OMPL's SE(2) rejects those.
+  const Costmap costmap(room(false, 0.0));
+  for (double yaw : {2.0 * M_PI + 0.1, M_PI, -M_PI}) {
+    const Pose2D start{2.0, 4.0, yaw}, goal{10.0, 4.0, -2.0 * M_PI};
+    const OmplPlanner::Result r = OmplPlanner().plan(costmap, start, goal);
+    ASSERT_TRUE(r.ok) << "start yaw " << yaw << ": " << r.reason;
+    EXPECT_NEAR(r.path.back().x, goal.x, 1e-6);
+    EXPECT_NEAR(wheelchair_hw::normalizeAngle(r.path.back().theta - goal.theta), 0.0, 1e-6);
+  }
+}
+
 TEST(OmplPlanner, ThroughADoorTheChairFits) {
   const Costmap costmap(room(true, 1.2));
   const Pose2D start{2.0, 2.0, 0.0}, goal{10.0, 6.0, M_PI / 2};

@@ -4,7 +4,11 @@
 // against the ground truth, CPU and memory). Exit 2 on bad input.
 //
 //   explore [--world NAME] [--slam BACKEND] [--slam-config YAML] [--time-limit S]
-//           [--seed N] [--planner grid|ompl] [--max-range M] [--sensors YAML] [--out DIR]
+//           [--seed N] [--planner grid|ompl] [--plan-time S] [--max-range M] [--sensors YAML]
+//           [--potential-scale K] [--gain-scale K] [--min-frontier-size M] [--out DIR]
+//
+// --plan-time: the OMPL planner's limit per plan (wall s; default 0.5).
+// --potential-scale, --gain-scale, --min-frontier-size: the frontier cost, as explore_lite's.
 //
 // With --out, DIR gets the SLAM map (map.yaml/.pgm, map.png), path.png (SLAM,
 // ground truth, odometry), the trajectories in the world frame as TUM files
@@ -125,6 +129,10 @@ int main(int argc, char** argv) {
       else if (k == "--slam") o.slam.plugin = v;
       else if (k == "--slam-config") o.slam = slam_plugins::SlamConfig::load(v);
       else if (k == "--time-limit") o.time_limit_s = wheelchair_hw::UsageError::positiveNumber(k, v);
+      else if (k == "--plan-time") o.navigator.planner.time_limit_s = wheelchair_hw::UsageError::positiveNumber(k, v);
+      else if (k == "--potential-scale") o.explorer.frontiers.potential_scale = wheelchair_hw::UsageError::nonNegativeNumber(k, v);
+      else if (k == "--gain-scale") o.explorer.frontiers.gain_scale = wheelchair_hw::UsageError::nonNegativeNumber(k, v);
+      else if (k == "--min-frontier-size") o.explorer.frontiers.min_frontier_size = wheelchair_hw::UsageError::nonNegativeNumber(k, v);
       else if (k == "--max-range") o.max_range_m = wheelchair_hw::UsageError::positiveNumber(k, v);
       else if (k == "--sensors") o.sensors = v;
       else if (k == "--seed") o.seed = wheelchair_hw::UsageError::integer(k, v, 0);
@@ -153,7 +161,9 @@ int main(int argc, char** argv) {
   const Scores s = score(r);
   JsonObject j;
   j.add("bench", "exploration").add("world", o.world).add("slam", o.slam.plugin).add("finish", r.finish);
-  j.add("coverage", r.coverage, "%.4f").add("time_to_95_s", r.time_to_95_s, "%.1f").add("sim_s", r.sim_s, "%.1f");
+  j.add("coverage", r.coverage, "%.4f").add("reachable_m2", r.reachable_m2, "%.1f");
+  j.add("coverage_of_connected", r.coverage_of_connected, "%.4f").add("connected_free_m2", r.connected_free_m2, "%.1f");
+  j.add("time_to_95_s", r.time_to_95_s, "%.1f").add("sim_s", r.sim_s, "%.1f");
   j.add("wall_s", r.wall_s, "%.2f").add("goals", r.goals).add("goals_reached", r.goals_reached);
   j.add("goals_aborted", r.goals_aborted).add("collisions", r.collisions);
   j.add("trans_mean", s.rpe.trans.mean, "%.6g").add("trans_std", s.rpe.trans.std, "%.6g");

@@ -43,14 +43,18 @@ void distance1d(const double* f, int n, double* d, int* v, double* z) {
 }
 }  // namespace
 
-ObstacleGrid::ObstacleGrid(const wheelchair_hw::OccupancyGrid& grid, int8_t threshold)
+ObstacleGrid::ObstacleGrid(const wheelchair_hw::OccupancyGrid& grid, Unknown unknown, int8_t threshold)
     : width_(grid.width()),
       height_(grid.height()),
       resolution_(grid.resolution()),
       origin_x_(grid.originX()),
       origin_y_(grid.originY()) {
   occupied_.resize(grid.cells().size());
-  for (std::size_t i = 0; i < occupied_.size(); ++i) occupied_[i] = grid.cells()[i] >= threshold ? 1 : 0;
+  const bool unknown_is_obstacle = unknown == Unknown::kObstacle;
+  for (std::size_t i = 0; i < occupied_.size(); ++i) {
+    const int8_t v = grid.cells()[i];
+    occupied_[i] = v >= threshold || (v < 0 && unknown_is_obstacle) ? 1 : 0;
+  }
   computeDistanceField();
 }
 

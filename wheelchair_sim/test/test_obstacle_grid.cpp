@@ -36,11 +36,24 @@ TEST(ObstacleGrid, ThresholdsAnOccupancyGrid) {
   grid.set(0, 0, 100);
   grid.set(1, 0, 49);
   grid.set(2, 0, -1);
-  ObstacleGrid g(grid);
+  ObstacleGrid g(grid, ObstacleGrid::Unknown::kFree);
   EXPECT_TRUE(g.occupied(0, 0));
   EXPECT_FALSE(g.occupied(1, 0));
-  EXPECT_FALSE(g.occupied(2, 0));  // unknown counts as free
+  EXPECT_FALSE(g.occupied(2, 0));
   EXPECT_TRUE(g.occupiedAt(0.5, 0.5));
   EXPECT_FALSE(g.occupiedAt(-0.5, 0.5));
   EXPECT_NEAR(g.clearance(2.5, 0.5), 2.0, 1e-6);
+}
+
+TEST(ObstacleGrid, UnknownCellsAreObstaclesByDefault) {
+  wheelchair_hw::OccupancyGrid grid(4, 1, 1.0, 0.0, 0.0);
+  grid.set(0, 0, 0);
+  grid.set(1, 0, 0);
+  grid.set(2, 0, -1);
+  grid.set(3, 0, 0);
+  ObstacleGrid g(grid);
+  EXPECT_FALSE(g.occupied(1, 0));
+  EXPECT_TRUE(g.occupied(2, 0));
+  EXPECT_NEAR(g.clearance(0.5, 0.5), 2.0, 1e-6);
+  EXPECT_NEAR(g.clearance(3.5, 0.5), 1.0, 1e-6);
 }

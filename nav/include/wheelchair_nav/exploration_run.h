@@ -61,7 +61,12 @@ class ExplorationRun {
     double time_to_95_s = -1.0;      // first sample >= 95%; -1: never
     std::vector<CoverageSample> coverage_curve;
     int goals = 0, goals_reached = 0, goals_aborted = 0, collisions = 0;
+    // The reachable free area (ReachableArea: where the chair's footprint can go
+    // from the start), and all free cells 8-connected to the start, for comparison.
     std::size_t reachable_cells = 0;
+    double reachable_m2 = 0.0;
+    double connected_free_m2 = 0.0;
+    double coverage_of_connected = 0.0;  // at the end, of the connected free cells
     wheelchair_hw::OccupancyGrid map;  // SLAM's, at the end
     std::vector<wheelchair_hw::StampedPose> slam_online, truth, odometry;  // in the SLAM map frame
     std::vector<wheelchair_hw::StampedPose> slam_revised;  // the backend's trajectory at the end
@@ -73,9 +78,7 @@ class ExplorationRun {
   // Throws wheelchair_hw::ConfigError (world, sensors, SLAM settings).
   Result run() const;
 
-  // The free cells of `world` 8-connected to `start` (the reachable free area).
-  static std::vector<uint8_t> reachableFree(const wheelchair_hw::OccupancyGrid& world, const wheelchair_hw::Pose2D& start);
-  // Share of the reachable cells that `map` (whose frame sits at `map_in_world`) shows as known free.
+  // Share of the `reachable` cells that `map` (whose frame sits at `map_in_world`) shows as known free.
   static double coverage(const wheelchair_hw::OccupancyGrid& world, const std::vector<uint8_t>& reachable,
                          std::size_t reachable_count, const wheelchair_hw::OccupancyGrid& map,
                          const wheelchair_hw::Pose2D& map_in_world);

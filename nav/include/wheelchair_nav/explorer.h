@@ -27,6 +27,10 @@ class Explorer {
     double progress_distance_m = 0.1;  // approaching by this much counts as progress
     double reselect_interval_s = 3.0;
     double same_goal_m = 0.5;          // a new best frontier this close to the old one keeps the goal
+    // Another frontier replaces the goal's only when its cost is lower by this
+    // much (0: as explore_lite, the best frontier always wins). 1.0 did not raise
+    // the coverage of Freiburg 079 or Intel in single runs (docs/nav_results.md).
+    double switch_margin = 0.0;
     double time_limit_s = 0.0;         // 0: none
     double max_backoff_m = 2.0;        // how far a goal may sit from its frontier
   };

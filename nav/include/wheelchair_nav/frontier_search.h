@@ -20,8 +20,10 @@ class FrontierSearch {
     int occupied_threshold = 65;
     // Smaller frontiers (cells * resolution, m) are dropped.
     double min_frontier_size = 0.5;
-    // cost = potential_scale * min_distance - gain_scale * size_m
-    double potential_scale = 3.0;
+    // cost = potential_scale * min_distance - gain_scale * size_m (both in m).
+    // explore_lite multiplies its distance by the map resolution too, so its
+    // default potential_scale of 3 on a 0.05 m map is this default of 0.15.
+    double potential_scale = 0.15;
     double gain_scale = 1.0;
   };
 

@@ -1,14 +1,15 @@
 #include "wheelchair_nav/exploration_run.h"
 
 #include <chrono>
-#include <cstdio>
+#include <algorithm>
 #include <cmath>
-#include <deque>
+#include <cstdio>
 #include <memory>
 
 #include "slam_plugins/backend_registry.h"
 #include "wheelchair_hw/sensor_config.h"
 #include "wheelchair_nav/map_padding.h"
+#include "wheelchair_nav/reachable_area.h"
 #include "wheelchair_sim/simulation_setup.h"
 
 namespace wheelchair_nav {
@@ -28,33 +29,6 @@ ExplorationRun::Options::Options() {
   navigator.use_grid_planner = true;
   navigator.grid.allow_unknown = true;
   navigator.planner.allow_unknown = true;
-}
-
-std::vector<uint8_t> ExplorationRun::reachableFree(const OccupancyGrid& world, const Pose2D& start) {
-  std::vector<uint8_t> reach(world.cells().size(), 0);
-  int sx = 0, sy = 0;
-  if (!world.cellOf(start.x, start.y, sx, sy)) return reach;
-  auto isFree = [&](int x, int y) {
-    const int8_t v = world.at(x, y);
-    return v >= 0 && v < 50;
-  };
-  if (!isFree(sx, sy)) return reach;
-  std::deque<std::pair<int, int>> queue{{sx, sy}};
-  reach[world.index(sx, sy)] = 1;
-  while (!queue.empty()) {
-    const auto [x, y] = queue.front();
-    queue.pop_front();
-    for (int dy = -1; dy <= 1; ++dy) {
-      for (int dx = -1; dx <= 1; ++dx) {
-        const int nx = x + dx, ny = y + dy;
-        if ((dx || dy) && world.inside(nx, ny) && !reach[world.index(nx, ny)] && isFree(nx, ny)) {
-          reach[world.index(nx, ny)] = 1;
-          queue.emplace_back(nx, ny);
-        }
-      }
-    }
-  }
-  return reach;
 }
 
 double ExplorationRun::coverage(const OccupancyGrid& world, const std::vector<uint8_t>& reachable,
@@ -104,8 +78,15 @@ ExplorationRun::Result ExplorationRun::run() const {
   r.start = start;
   r.sensors = sim.sensors();
   const OccupancyGrid& world = setup.world()->referenceMap();
-  const std::vector<uint8_t> reachable = reachableFree(world, start);
-  for (uint8_t v : reachable) r.reachable_cells += v;
+  const double cell_m2 = world.resolution() * world.resolution();
+  ReachableArea::Options area_options;
+  area_options.footprint = setup.model().footprint;
+  const ReachableArea::Result area = ReachableArea(area_options).compute(world, start);
+  const std::vector<uint8_t>& reachable = area.area;
+  r.reachable_cells = area.area_cells;
+  r.reachable_m2 = static_cast<double>(r.reachable_cells) * cell_m2;
+  const ReachableArea::Result connected = ReachableArea(ReachableArea::Options()).compute(world, start);
+  r.connected_free_m2 = static_cast<double>(connected.area_cells) * cell_m2;
 
   Navigator navigator(o.navigator);
   Explorer explorer(o.explorer);
@@ -223,6 +204,7 @@ ExplorationRun::Result ExplorationRun::run() const {
   r.slam_revised = slam->trajectory();
   r.slam_cost = slam->cost();
   sampleCoverage(sim.time());
+  r.coverage_of_connected = coverage(world, connected.area, connected.area_cells, map, start);
   r.map = map;
   r.sim_s = sim.time();
   r.collisions = sim.collisions();

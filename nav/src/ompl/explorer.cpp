@@ -17,6 +17,7 @@ Explorer::Explorer(Options options) : options_(options), search_(options_.fronti
   if (!(o.same_goal_m >= 0.0)) throw std::invalid_argument("Explorer: same_goal_m must be >= 0");
   if (!(o.time_limit_s >= 0.0)) throw std::invalid_argument("Explorer: time_limit_s must be >= 0");
   if (!(o.max_backoff_m >= 0.0)) throw std::invalid_argument("Explorer: max_backoff_m must be >= 0");
+  if (!(o.switch_margin >= 0.0)) throw std::invalid_argument("Explorer: switch_margin must be >= 0");
 }
 
 bool Explorer::goalFor(const FrontierSearch::Frontier& f, const Costmap& costmap, const Pose2D& robot,
@@ -119,11 +120,26 @@ Explorer::Decision Explorer::update(const wheelchair_hw::OccupancyGrid& map, con
   }
   const std::vector<FrontierSearch::Frontier> frontiers = blacklist_.filter(search_.search(map, pose));
   d.frontiers = frontiers.size();
+  // The goal's frontier as it is now; another must beat it by switch_margin.
+  auto isCurrent = [&](const FrontierSearch::Frontier& f) {
+    return std::hypot(f.centroid.x - target_.x, f.centroid.y - target_.y) <= options_.same_goal_m;
+  };
+  bool current_seen = false;
+  double current_cost = 0.0;
+  if (has_goal_) {
+    for (const FrontierSearch::Frontier& f : frontiers) {
+      if (isCurrent(f)) {
+        current_seen = true;
+        current_cost = f.cost;
+        break;
+      }
+    }
+  }
   for (const FrontierSearch::Frontier& f : frontiers) {
+    if (has_goal_ && current_seen && (isCurrent(f) || f.cost > current_cost - options_.switch_margin)) return d;
     Pose2D goal;
     if (!goalFor(f, costmap, pose, goal)) continue;
     const Point2D target = f.centroid;
-    if (has_goal_ && std::hypot(target.x - target_.x, target.y - target_.y) <= options_.same_goal_m) return d;
     has_goal_ = true;
     target_ = target;
     goal_ = goal;

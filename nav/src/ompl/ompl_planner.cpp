@@ -31,6 +31,12 @@ double now() {
   return std::chrono::duration<double>(std::chrono::steady_clock::now().time_since_epoch()).count();
 }
 
+// OMPL's SO(2) holds [-pi, pi): any other yaw makes a state invalid.
+double omplYaw(double yaw) {
+  const double a = wheelchair_hw::normalizeAngle(yaw);
+  return a >= M_PI ? a - 2.0 * M_PI : a;
+}
+
 bool finite(const Pose2D& p) { return std::isfinite(p.x) && std::isfinite(p.y) && std::isfinite(p.theta); }
 
 // SE(2) with a weighted rotation: OMPL's default weighs a radian like a metre.
@@ -52,9 +58,20 @@ std::shared_ptr<ob::SE2StateSpace> makeSpace(const OmplPlanner::Options& o) {
 // Draws most samples near a guide path (the grid planner's), the rest
 // uniformly: narrow doors and long corridors need far fewer samples.
 class GuidedSampler : public ob::StateSampler {
+  static constexpr double kTightSigmaM = 0.03;
+  static constexpr double kTightSigmaRad = 0.05;
+
  public:
-  GuidedSampler(const ob::StateSpace* space, const std::vector<Pose2D>& guide, double bias, double sigma)
-      : ob::StateSampler(space), uniform_(space->allocDefaultStateSampler()), guide_(guide), bias_(bias), sigma_(sigma) {}
+  // tight_share: of the guided samples, those right on the path (0 on Dubins and
+  // Reeds-Shepp spaces: OMPL 1.5's Dubins code asserts on some near-equal states).
+  GuidedSampler(const ob::StateSpace* space, const std::vector<Pose2D>& guide, double bias, double sigma,
+                double tight_share)
+      : ob::StateSampler(space),
+        uniform_(space->allocDefaultStateSampler()),
+        guide_(guide),
+        bias_(bias),
+        sigma_(sigma),
+        tight_share_(tight_share) {}
 
   void sampleUniform(ob::State* state) override {
     if (guide_.empty() || rng_.uniform01() >= bias_) {
@@ -63,11 +80,19 @@ class GuidedSampler : public ob::StateSampler {
     }
     const Pose2D& p = guide_[static_cast<std::size_t>(rng_.uniformInt(0, static_cast<int>(guide_.size()) - 1))];
     auto* se2 = state->as<ob::SE2StateSpace::StateType>();
-    se2->setXY(p.x + rng_.gaussian(0.0, sigma_), p.y + rng_.gaussian(0.0, sigma_));
-    // Along the path either way, or any heading.
-    const double u = rng_.uniform01();
-    const double yaw = u < 0.4 ? p.theta : u < 0.6 ? p.theta + M_PI : rng_.uniformReal(-M_PI, M_PI);
-    se2->setYaw(wheelchair_hw::normalizeAngle(yaw + rng_.gaussian(0.0, 0.3)));
+    if (rng_.uniform01() < tight_share_) {
+      // On the path, facing along it: the grid path keeps to the middle of a
+      // door, where a chair fits only within a few centimetres and degrees.
+      const double along = rng_.uniform01() < 0.8 ? p.theta : p.theta + M_PI;
+      se2->setXY(p.x + rng_.gaussian(0.0, kTightSigmaM), p.y + rng_.gaussian(0.0, kTightSigmaM));
+      se2->setYaw(wheelchair_hw::normalizeAngle(along + rng_.gaussian(0.0, kTightSigmaRad)));
+    } else {
+      // Near the path, along it either way or any heading.
+      se2->setXY(p.x + rng_.gaussian(0.0, sigma_), p.y + rng_.gaussian(0.0, sigma_));
+      const double u = rng_.uniform01();
+      const double yaw = u < 0.4 ? p.theta : u < 0.6 ? p.theta + M_PI : rng_.uniformReal(-M_PI, M_PI);
+      se2->setYaw(wheelchair_hw::normalizeAngle(yaw + rng_.gaussian(0.0, 0.3)));
+    }
     space_->enforceBounds(state);
   }
   void sampleUniformNear(ob::State* state, const ob::State* near, double distance) override {
@@ -80,7 +105,7 @@ class GuidedSampler : public ob::StateSampler {
  private:
   ob::StateSamplerPtr uniform_;
   std::vector<Pose2D> guide_;
-  double bias_, sigma_;
+  double bias_, sigma_, tight_share_;
 };
 
 void quietOmpl() {
@@ -158,7 +183,7 @@ OmplPlanner::Result OmplPlanner::plan(const Costmap& costmap, const Pose2D& star
         for (int dx = -ring; dx <= ring && !found; ++dx) {
           if (std::max(std::abs(dx), std::abs(dy)) != ring) continue;
           for (double dth : {0.0, 0.15, -0.15}) {
-            const Pose2D p{start.x + dx * step, start.y + dy * step, start.theta + dth};
+            const Pose2D p{start.x + dx * step, start.y + dy * step, wheelchair_hw::normalizeAngle(start.theta + dth)};
             if (valid(p.x, p.y, p.theta)) {
               from = p;
               found = true;
@@ -185,8 +210,9 @@ OmplPlanner::Result OmplPlanner::plan(const Costmap& costmap, const Pose2D& star
   auto space = makeSpace(o);
   if (!guide.empty()) {
     const double bias = o.guide_bias, sigma = o.guide_sigma_m;
-    space->setStateSamplerAllocator([guide, bias, sigma](const ob::StateSpace* sp) {
-      return std::make_shared<GuidedSampler>(sp, guide, bias, sigma);
+    const double tight = o.space == Space::kSE2 ? 0.5 : 0.0;
+    space->setStateSamplerAllocator([guide, bias, sigma, tight](const ob::StateSpace* sp) {
+      return std::make_shared<GuidedSampler>(sp, guide, bias, sigma, tight);
     });
   }
   ob::RealVectorBounds bounds(2);
@@ -207,9 +233,9 @@ OmplPlanner::Result OmplPlanner::plan(const Costmap& costmap, const Pose2D& star
 
   ob::ScopedState<ob::SE2StateSpace> s(space), g(space);
   s->setXY(from.x, from.y);
-  s->setYaw(from.theta);
+  s->setYaw(omplYaw(from.theta));
   g->setXY(goal.x, goal.y);
-  g->setYaw(goal.theta);
+  g->setYaw(omplYaw(goal.theta));
   setup.setStartAndGoalStates(s, g);
   const ob::SpaceInformationPtr& si = setup.getSpaceInformation();
   setup.getProblemDefinition()->setOptimizationObjective(std::make_shared<ob::PathLengthOptimizationObjective>(si));

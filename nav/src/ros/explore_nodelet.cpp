@@ -7,7 +7,7 @@
 //             "exploration done: <why>" when no frontier is left or at the time limit
 // Parameters  ~global_frame (map), ~base_frame (base_link), ~frequency (10 Hz: how often
 //             the explorer looks; it reselects every 3 s), ~time_limit (0 s: none),
-//             ~potential_scale (3), ~gain_scale (1), ~min_frontier_size (0.5 m),
+//             ~potential_scale (0.15 per m: explore_lite's 3 per cell at 0.05 m), ~gain_scale (1), ~min_frontier_size (0.5 m),
 //             ~progress_timeout (30 s: a goal not approached in this long is blacklisted)
 #include <actionlib/client/simple_action_client.h>
 #include <move_base_msgs/MoveBaseAction.h>

@@ -32,6 +32,16 @@ struct UsageError : std::runtime_error {
     }
     return v;
   }
+
+  // The finite number `text` given to `flag`, 0 or above; a UsageError naming both otherwise.
+  static double nonNegativeNumber(const std::string& flag, const std::string& text) {
+    char* end = nullptr;
+    const double v = std::strtod(text.c_str(), &end);
+    if (text.empty() || *end != '\0' || !std::isfinite(v) || v < 0.0) {
+      throw UsageError(flag + ": '" + text + "' is not a finite number >= 0");
+    }
+    return v;
+  }
 };
 
 }  // namespace wheelchair_hw

@@ -8,12 +8,15 @@
 namespace wheelchair_sim {
 
 // A binary obstacle grid with its Euclidean distance field, what the ray
-// caster and the collision checker read. Unknown cells count as free.
+// caster and the collision checker read.
 class ObstacleGrid {
  public:
   ObstacleGrid() = default;
-  // Cells with value >= threshold are obstacles.
-  explicit ObstacleGrid(const wheelchair_hw::OccupancyGrid& grid, int8_t threshold = 50);
+  enum class Unknown { kObstacle, kFree };
+  // Cells with value >= threshold are obstacles; unknown cells (< 0) are obstacles unless told
+  // otherwise, so that a chair cannot drive, nor a ray pass, where the map never looked.
+  explicit ObstacleGrid(const wheelchair_hw::OccupancyGrid& grid, Unknown unknown = Unknown::kObstacle,
+                        int8_t threshold = 50);
   ObstacleGrid(int width, int height, double resolution, double origin_x, double origin_y,
                std::vector<uint8_t> occupied);
 
