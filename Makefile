@@ -29,7 +29,7 @@ APT_PACKAGES := \
   liburdfdom-dev liburdfdom-headers-dev liburdfdom-tools libeigen3-dev libyaml-cpp-dev \
   libgtest-dev googletest libsqlite3-dev sqlite3 zlib1g-dev libpng-dev \
   libceres-dev liboctomap-dev octomap-tools libompl-dev libmrpt-dev liblcm-dev liblcm-bin libglib2.0-dev \
-  python3-can python3-serial rviz xvfb xterm clang-14 libfuzzer-14-dev libclang-rt-14-dev
+  python3-can python3-serial python3-pil rviz libgl1-mesa-dri xvfb xterm clang-14 libfuzzer-14-dev libclang-rt-14-dev
 
 .PHONY: all setup build test demo bench fuzz clean
 

@@ -2,3 +2,12 @@ cmake_minimum_required(VERSION 3.10)
 project(wheelchair_tests)
 find_package(catkin REQUIRED)
 catkin_package()
+
+catkin_install_python(PROGRAMS scripts/graph_check scripts/rviz_check DESTINATION ${CATKIN_PACKAGE_BIN_DESTINATION})
+
+if(CATKIN_ENABLE_TESTING)
+  find_package(rostest REQUIRED)
+  add_rostest(test/graph_in_sim.test)
+  add_rostest(test/explore_in_sim.test)
+  add_rostest(test/rviz_xvfb.test)
+endif()

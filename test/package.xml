@@ -2,8 +2,16 @@
 <package format="2">
   <name>wheelchair_tests</name>
   <version>0.1.0</version>
-  <description>Integration tests of the whole stack under rostest.</description>
+  <description>Sim-in-the-loop rostests of the deployed graph: the full stack driving a circuit, exploration, rviz under Xvfb.</description>
   <maintainer email="dev@wheelchair.local">wheelchair developers</maintainer>
   <license>BSD-3-Clause</license>
   <buildtool_depend>catkin</buildtool_depend>
+  <test_depend>rostest</test_depend>
+  <test_depend>wheelchair_launch</test_depend>
+  <test_depend>wheelchair_nav</test_depend>
+  <test_depend>rospy</test_depend>
+  <test_depend>tf2_ros</test_depend>
+  <test_depend>nav_msgs</test_depend>
+  <test_depend>geometry_msgs</test_depend>
+  <test_depend>rviz</test_depend>
 </package>

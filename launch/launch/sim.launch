@@ -18,6 +18,7 @@
   <arg name="rate_factor" default="1.0"/>      <!-- 1 real time, N N x, 0 as fast as possible -->
   <arg name="seed" default="1"/>
   <arg name="noise" default="thesis"/>
+  <arg name="circuit" default=""/>             <!-- set: the simulator drives it (cmd_vel ignored) -->
   <arg name="rviz" default="false"/>
   <arg name="teleop" default="false"/>         <!-- keyboard teleop in this terminal -->
   <arg name="manager" default="wheelchair_manager"/>
@@ -29,6 +30,7 @@
     <arg name="rate_factor" value="$(arg rate_factor)"/>
     <arg name="seed" value="$(arg seed)"/>
     <arg name="noise" value="$(arg noise)"/>
+    <arg name="circuit" value="$(arg circuit)"/>
     <arg name="use_sim_time" value="true"/>
     <arg name="manager" value="$(arg manager)"/>
   </include>

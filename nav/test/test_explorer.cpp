@@ -50,15 +50,27 @@ TEST(Explorer, ByDefaultTheBestFrontierWins) {
 TEST(Explorer, AnAbortedGoalIsBlacklistedAndTheOtherFrontierFollows) {
   const OccupancyGrid map = corridor();
   const Costmap costmap(map, Costmap::Options());
-  Explorer explorer;
+  Explorer::Options o;
+  o.blacklist_retries = 1;
+  Explorer explorer(o);
   ASSERT_EQ(explorer.update(map, costmap, {2.0, 1.0, 0.0}, 0.0, Navigator::State::kIdle).kind,
             Explorer::Decision::Kind::kNewGoal);
   Explorer::Decision d = explorer.update(map, costmap, {2.0, 1.0, 0.0}, 1.0, Navigator::State::kAborted);
   ASSERT_EQ(d.kind, Explorer::Decision::Kind::kNewGoal);
   EXPECT_GT(d.goal.x, 5.0);
+  // Both blacklisted: the blacklist is cleared once, and the west end is tried again.
   d = explorer.update(map, costmap, {2.0, 1.0, 0.0}, 2.0, Navigator::State::kAborted);
+  EXPECT_EQ(d.kind, Explorer::Decision::Kind::kKeep);
+  EXPECT_NE(d.reason.find("cleared the blacklist (1 of 1)"), std::string::npos) << d.reason;
+  d = explorer.update(map, costmap, {2.0, 1.0, 0.0}, 2.1, Navigator::State::kIdle);
+  ASSERT_EQ(d.kind, Explorer::Decision::Kind::kNewGoal);
+  EXPECT_LT(d.goal.x, 1.0);
+  d = explorer.update(map, costmap, {2.0, 1.0, 0.0}, 3.0, Navigator::State::kAborted);
+  ASSERT_EQ(d.kind, Explorer::Decision::Kind::kNewGoal);
+  EXPECT_GT(d.goal.x, 5.0);
+  d = explorer.update(map, costmap, {2.0, 1.0, 0.0}, 4.0, Navigator::State::kAborted);
   EXPECT_EQ(d.kind, Explorer::Decision::Kind::kDone);
-  EXPECT_EQ(d.reason, "no frontier left");  // both are blacklisted, so none is offered
+  EXPECT_EQ(d.reason, "no frontier with a reachable goal left");
 }
 
 TEST(Explorer, BadOptionsAreNamed) {

@@ -31,6 +31,9 @@ class Explorer {
     // much (0: as explore_lite, the best frontier always wins). 1.0 did not raise
     // the coverage of Freiburg 079 or Intel in single runs (docs/nav_results.md).
     double switch_margin = 0.0;
+    // When every frontier left is blacklisted, the blacklist is cleared and they
+    // are tried again (the map has grown since), at most this many times.
+    int blacklist_retries = 2;
     double time_limit_s = 0.0;         // 0: none
     double max_backoff_m = 2.0;        // how far a goal may sit from its frontier
   };
@@ -74,6 +77,7 @@ class Explorer {
   double best_distance_ = 0.0;
   double last_progress_ = 0.0;
   bool done_ = false;
+  int retries_ = 0;
   std::string last_drop_;
 };
 

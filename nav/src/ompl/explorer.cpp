@@ -18,6 +18,7 @@ Explorer::Explorer(Options options) : options_(options), search_(options_.fronti
   if (!(o.time_limit_s >= 0.0)) throw std::invalid_argument("Explorer: time_limit_s must be >= 0");
   if (!(o.max_backoff_m >= 0.0)) throw std::invalid_argument("Explorer: max_backoff_m must be >= 0");
   if (!(o.switch_margin >= 0.0)) throw std::invalid_argument("Explorer: switch_margin must be >= 0");
+  if (o.blacklist_retries < 0) throw std::invalid_argument("Explorer: blacklist_retries must be >= 0");
 }
 
 bool Explorer::goalFor(const FrontierSearch::Frontier& f, const Costmap& costmap, const Pose2D& robot,
@@ -118,7 +119,8 @@ Explorer::Decision Explorer::update(const wheelchair_hw::OccupancyGrid& map, con
     d.reason = "the chair is not on the map yet";
     return d;
   }
-  const std::vector<FrontierSearch::Frontier> frontiers = blacklist_.filter(search_.search(map, pose));
+  const std::vector<FrontierSearch::Frontier> all = search_.search(map, pose);
+  const std::vector<FrontierSearch::Frontier> frontiers = blacklist_.filter(all);
   d.frontiers = frontiers.size();
   // The goal's frontier as it is now; another must beat it by switch_margin.
   auto isCurrent = [&](const FrontierSearch::Frontier& f) {
@@ -151,8 +153,18 @@ Explorer::Decision Explorer::update(const wheelchair_hw::OccupancyGrid& map, con
     return d;
   }
   if (has_goal_) return d;  // none better reachable: keep going
+  if (!all.empty() && !blacklist_.empty() && retries_ < options_.blacklist_retries) {
+    // The map has grown since those goals failed: try them again.
+    ++retries_;
+    last_drop_ = "every frontier left was blacklisted: cleared the blacklist (" + std::to_string(retries_) + " of " +
+                 std::to_string(options_.blacklist_retries) + ")";
+    blacklist_.clear();
+    last_select_ = -1e300;
+    d.reason = last_drop_;
+    return d;
+  }
   done_ = true;
-  last_drop_ = frontiers.empty() ? "no frontier left" : "no frontier with a reachable goal left";
+  last_drop_ = all.empty() ? "no frontier left" : "no frontier with a reachable goal left";
   d.kind = Decision::Kind::kDone;
   d.reason = last_drop_;
   return d;

@@ -8,7 +8,9 @@
 // Parameters  ~global_frame (map), ~base_frame (base_link), ~frequency (10 Hz: how often
 //             the explorer looks; it reselects every 3 s), ~time_limit (0 s: none),
 //             ~potential_scale (0.15 per m: explore_lite's 3 per cell at 0.05 m), ~gain_scale (1), ~min_frontier_size (0.5 m),
-//             ~progress_timeout (30 s: a goal not approached in this long is blacklisted)
+//             ~progress_timeout (30 s: a goal not approached in this long is blacklisted),
+//             ~switch_margin (0: the best frontier always wins), ~blacklist_retries (2: when every
+//             frontier left is blacklisted, clear the blacklist and try again, this many times)
 #include <actionlib/client/simple_action_client.h>
 #include <move_base_msgs/MoveBaseAction.h>
 #include <nav_msgs/OccupancyGrid.h>
@@ -70,6 +72,8 @@ void ExploreNodelet::onInit() {
   o.frontiers.gain_scale = pnh.param("gain_scale", o.frontiers.gain_scale);
   o.frontiers.min_frontier_size = pnh.param("min_frontier_size", o.frontiers.min_frontier_size);
   o.progress_timeout_s = pnh.param("progress_timeout", o.progress_timeout_s);
+  o.switch_margin = pnh.param("switch_margin", o.switch_margin);
+  o.blacklist_retries = pnh.param("blacklist_retries", o.blacklist_retries);
   const double rate = pnh.param("frequency", 10.0);
   global_frame_ = pnh.param<std::string>("global_frame", global_frame_);
   base_frame_ = pnh.param<std::string>("base_frame", base_frame_);
