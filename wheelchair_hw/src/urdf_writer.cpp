@@ -61,16 +61,18 @@ std::string UrdfWriter::write(const WheelchairModel& model, const std::vector<Se
   out << "  </link>\n";
 
   for (int side = 0; side < 2; ++side) {
-    const char* name = side == 0 ? "left_wheel" : "right_wheel";
-    const double y = (side == 0 ? 0.5 : -0.5) * model.wheel_separation;
-    out << "  <link name=\"" << name << "_link\">\n";
+    const std::string link = wheelLink(side);
+    const std::string name = link.substr(0, link.size() - 5);  // without "_link"
+    double x = 0.0, y = 0.0, z = 0.0;
+    wheelOrigin(model, side, x, y, z);
+    out << "  <link name=\"" << link << "\">\n";
     out << "    <visual><origin xyz=\"0 0 0\" rpy=\"1.5707963268 0 0\"/><geometry><cylinder radius=\""
         << radius << "\" length=\"0.06\"/></geometry><material name=\"wheel\"/></visual>\n";
     inertial(out, 2.0);
     out << "  </link>\n";
     out << "  <joint name=\"" << name << "_joint\" type=\"continuous\">\n"
-        << "    <parent link=\"base_link\"/><child link=\"" << name << "_link\"/>\n"
-        << "    <origin xyz=\"0 " << y << " " << radius << "\" rpy=\"0 0 0\"/><axis xyz=\"0 1 0\"/>\n"
+        << "    <parent link=\"base_link\"/><child link=\"" << link << "\"/>\n"
+        << "    <origin xyz=\"" << x << " " << y << " " << z << "\" rpy=\"0 0 0\"/><axis xyz=\"0 1 0\"/>\n"
         << "  </joint>\n";
   }
 

@@ -4,6 +4,7 @@
 #include <limits>
 
 #include "wheelchair_hw/ros_conversions.h"
+#include "wheelchair_hw/urdf_writer.h"
 
 using namespace wheelchair_hw;
 
@@ -61,6 +62,21 @@ TEST(RosConversions, MountTransformHangsFromBaseLink) {
   EXPECT_DOUBLE_EQ(t.transform.translation.y, -0.1);
   EXPECT_DOUBLE_EQ(t.transform.translation.z, 0.3);
   EXPECT_NEAR(quaternionToYaw(t.transform.rotation), 0.5, 1e-12);
+}
+
+TEST(RosConversions, WheelTransformsMatchTheUrdf) {
+  const auto wheels = wheelTransforms(0.572, 0.368, ros::Time(5.0));
+  ASSERT_EQ(wheels.size(), 2u);
+  EXPECT_EQ(wheels[0].header.frame_id, "base_link");
+  EXPECT_EQ(wheels[0].child_frame_id, "left_wheel_link");
+  EXPECT_EQ(wheels[1].child_frame_id, "right_wheel_link");
+  EXPECT_DOUBLE_EQ(wheels[0].transform.translation.y, 0.286);
+  EXPECT_DOUBLE_EQ(wheels[1].transform.translation.y, -0.286);
+  EXPECT_DOUBLE_EQ(wheels[1].transform.translation.z, 0.184);
+  // The URDF names the same links with the same joint origins.
+  const std::string urdf = UrdfWriter::write(WheelchairModel(), {});
+  EXPECT_NE(urdf.find("<child link=\"left_wheel_link\"/>"), std::string::npos);
+  EXPECT_NE(urdf.find("<origin xyz=\"0 -0.286 0.184\""), std::string::npos) << urdf;
 }
 
 TEST(RosConversions, OdometryCarriesPoseAndBodyVelocity) {

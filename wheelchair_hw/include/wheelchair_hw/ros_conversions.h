@@ -56,6 +56,12 @@ geometry_msgs::TransformStamped toTransformStamped(const Pose2D& pose, const ros
 geometry_msgs::TransformStamped mountTransform(const SensorMount& mount, const ros::Time& stamp,
                                                const std::string& base_frame = baseFrameId());
 
+// The fixed transforms base_link -> the two wheel links of the URDF (UrdfWriter), at rest
+// (no joint states: rviz's robot model needs every link in tf).
+std::vector<geometry_msgs::TransformStamped> wheelTransforms(double wheel_separation, double wheel_diameter,
+                                                             const ros::Time& stamp,
+                                                             const std::string& base_frame = baseFrameId());
+
 // nav_msgs/Odometry: the pose of `child_frame` in `frame` and the body
 // velocity in `child_frame` (as REP-105 and nav_msgs say). Covariances are
 // left zero (unknown) unless given as the diagonal variances.

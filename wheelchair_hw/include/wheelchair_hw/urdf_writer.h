@@ -14,6 +14,13 @@ class UrdfWriter {
  public:
   static std::string write(const WheelchairModel& model, const std::vector<SensorMount>& sensors,
                            const std::string& robot_name = "wheelchair");
+  // The wheels' links (side 0 left, 1 right) and their joints' origins in base_link (x, y, z).
+  static std::string wheelLink(int side) { return side == 0 ? "left_wheel_link" : "right_wheel_link"; }
+  static void wheelOrigin(const WheelchairModel& model, int side, double& x, double& y, double& z) {
+    x = 0.0;
+    y = (side == 0 ? 0.5 : -0.5) * model.wheel_separation;
+    z = 0.5 * model.wheel_diameter;
+  }
 };
 
 }  // namespace wheelchair_hw

@@ -151,6 +151,12 @@ void HwNodelet::onInit() {
     l->pub = nh.advertise<sensor_msgs::LaserScan>(l->config.name + "/scan", 10);
     mounts.push_back(mountTransform(l->config.mount, ros::Time::now(), config_.base_frame));
   }
+  if (base_) {
+    for (const auto& w : wheelTransforms(config_.base.odometry.wheel_separation, config_.base.odometry.wheel_diameter,
+                                         ros::Time::now(), config_.base_frame)) {
+      mounts.push_back(w);
+    }
+  }
   if (!mounts.empty()) static_tf_->sendTransform(mounts);
 
   if (base_) {

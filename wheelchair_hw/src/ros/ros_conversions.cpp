@@ -1,5 +1,7 @@
 #include "wheelchair_hw/ros_conversions.h"
 
+#include "wheelchair_hw/urdf_writer.h"
+
 #include <cmath>
 #include <stdexcept>
 
@@ -71,6 +73,26 @@ geometry_msgs::TransformStamped mountTransform(const SensorMount& mount, const r
   t.child_frame_id = mount.frameId();
   t.transform = toTransformMsg(mount.pose(), mount.z);
   return t;
+}
+
+std::vector<geometry_msgs::TransformStamped> wheelTransforms(double wheel_separation, double wheel_diameter,
+                                                             const ros::Time& stamp, const std::string& base_frame) {
+  WheelchairModel model;
+  model.wheel_separation = wheel_separation;
+  model.wheel_diameter = wheel_diameter;
+  std::vector<geometry_msgs::TransformStamped> out;
+  for (int side = 0; side < 2; ++side) {
+    geometry_msgs::TransformStamped t;
+    t.header.stamp = stamp;
+    t.header.frame_id = base_frame;
+    t.child_frame_id = UrdfWriter::wheelLink(side);
+    double z = 0.0;
+    UrdfWriter::wheelOrigin(model, side, t.transform.translation.x, t.transform.translation.y, z);
+    t.transform.translation.z = z;
+    t.transform.rotation.w = 1.0;
+    out.push_back(t);
+  }
+  return out;
 }
 
 nav_msgs::Odometry toOdometry(const Pose2D& pose, const VelocityCommand& velocity, const ros::Time& stamp,

@@ -289,6 +289,10 @@ void SimNodelet::run() {
     }
     std::vector<geometry_msgs::TransformStamped> statics;
     for (const auto& m : sim.sensors()) statics.push_back(wheelchair_hw::mountTransform(m, stamp(0.0)));
+    for (const auto& w : wheelchair_hw::wheelTransforms(sim.model().wheel_separation, sim.model().wheel_diameter,
+                                                        stamp(0.0))) {
+      statics.push_back(w);
+    }
     static_tf_->sendTransform(statics);
     publishClock(stamp(0.0));
     publishState(stamp(0.0));
