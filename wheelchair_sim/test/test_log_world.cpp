@@ -514,7 +514,9 @@ TEST(LogWorldBuilder, ClosingSealsSparselyHitWalls) {
   EXPECT_GT(with.closed_cells, 0u);
   EXPECT_EQ(with.occupied_cells, without.occupied_cells + with.closed_cells);
 
-  const ObstacleGrid leaky(without.grid), sealed(with.grid);
+  // The walls by themselves: unknown cells (outside) let rays through here, as if the walls were
+  // all that held them (the simulator's default, unknown as obstacle, would hide the gaps).
+  const ObstacleGrid leaky(without.grid, ObstacleGrid::Unknown::kFree), sealed(with.grid, ObstacleGrid::Unknown::kFree);
   const RayCaster leaky_caster(leaky), sealed_caster(sealed);
   int leaks = 0;
   for (double x = 0.5; x < x1; x += 0.5) {
