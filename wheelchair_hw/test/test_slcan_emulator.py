@@ -271,9 +271,12 @@ class TestMotorController(EmulatorTest):
         stopped = [s for s in samples if s[0] - sent > 0.5]
         self.assertGreater(self.rate(moving), 1000)
         self.assertEqual(self.rate(stopped), 0)
-        # the last change of count lies shortly after the 0.25 s watchdog
+        # The last change of count lies after the 0.25 s watchdog (less the 0.02 s lag) and before
+        # the stopped window. Measured here, across a pipe, from a Python emulator: on a loaded
+        # two-core machine it was 0.42 s once, so the window is not tighter than that.
         changes = [b[0] - sent for a, b in zip(samples, samples[1:]) if a[1] != b[1]]
-        self.assertAlmostEqual(changes[-1], 0.3, delta=0.1)
+        self.assertGreater(changes[-1], 0.2)
+        self.assertLess(changes[-1], 0.5)
 
     def test_watchdog_off(self):
         _, c = self.connect('--watchdog-s', '0')
