@@ -20,9 +20,14 @@ OccupancyGrid corridor() {
   return map;
 }
 
-TEST(Explorer, WithAMarginTheGoalIsKept) {
+// The corridor and its costmap, for each test.
+class ExplorerInCorridor : public ::testing::Test {
+ protected:
   const OccupancyGrid map = corridor();
-  const Costmap costmap(map, Costmap::Options());
+  const Costmap costmap{map, Costmap::Options()};
+};
+
+TEST_F(ExplorerInCorridor, WithAMarginTheGoalIsKept) {
   Explorer::Options o;
   o.switch_margin = 1.0;
   Explorer explorer(o);
@@ -36,9 +41,7 @@ TEST(Explorer, WithAMarginTheGoalIsKept) {
   EXPECT_EQ(d.kind, Explorer::Decision::Kind::kKeep);
 }
 
-TEST(Explorer, ByDefaultTheBestFrontierWins) {
-  const OccupancyGrid map = corridor();
-  const Costmap costmap(map, Costmap::Options());
+TEST_F(ExplorerInCorridor, ByDefaultTheBestFrontierWins) {
   Explorer explorer;
   ASSERT_EQ(explorer.update(map, costmap, {2.0, 1.0, 0.0}, 0.0, Navigator::State::kIdle).kind,
             Explorer::Decision::Kind::kNewGoal);
@@ -47,9 +50,7 @@ TEST(Explorer, ByDefaultTheBestFrontierWins) {
   EXPECT_GT(d.goal.x, 5.0);  // the east end
 }
 
-TEST(Explorer, AnAbortedGoalIsBlacklistedAndTheOtherFrontierFollows) {
-  const OccupancyGrid map = corridor();
-  const Costmap costmap(map, Costmap::Options());
+TEST_F(ExplorerInCorridor, AnAbortedGoalIsBlacklistedAndTheOtherFrontierFollows) {
   Explorer::Options o;
   o.blacklist_retries = 1;
   Explorer explorer(o);

@@ -64,7 +64,7 @@ std::string UrdfWriter::write(const WheelchairModel& model, const std::vector<Se
     const std::string link = wheelLink(side);
     const std::string name = link.substr(0, link.size() - 5);  // without "_link"
     double x = 0.0, y = 0.0, z = 0.0;
-    wheelOrigin(model, side, x, y, z);
+    wheelOrigin(model.wheel_separation, model.wheel_diameter, side, x, y, z);
     out << "  <link name=\"" << link << "\">\n";
     out << "    <visual><origin xyz=\"0 0 0\" rpy=\"1.5707963268 0 0\"/><geometry><cylinder radius=\""
         << radius << "\" length=\"0.06\"/></geometry><material name=\"wheel\"/></visual>\n";

@@ -16,10 +16,10 @@ class UrdfWriter {
                            const std::string& robot_name = "wheelchair");
   // The wheels' links (side 0 left, 1 right) and their joints' origins in base_link (x, y, z).
   static std::string wheelLink(int side) { return side == 0 ? "left_wheel_link" : "right_wheel_link"; }
-  static void wheelOrigin(const WheelchairModel& model, int side, double& x, double& y, double& z) {
+  static void wheelOrigin(double wheel_separation, double wheel_diameter, int side, double& x, double& y, double& z) {
     x = 0.0;
-    y = (side == 0 ? 0.5 : -0.5) * model.wheel_separation;
-    z = 0.5 * model.wheel_diameter;
+    y = (side == 0 ? 0.5 : -0.5) * wheel_separation;
+    z = 0.5 * wheel_diameter;
   }
 };
 

@@ -77,18 +77,14 @@ geometry_msgs::TransformStamped mountTransform(const SensorMount& mount, const r
 
 std::vector<geometry_msgs::TransformStamped> wheelTransforms(double wheel_separation, double wheel_diameter,
                                                              const ros::Time& stamp, const std::string& base_frame) {
-  WheelchairModel model;
-  model.wheel_separation = wheel_separation;
-  model.wheel_diameter = wheel_diameter;
   std::vector<geometry_msgs::TransformStamped> out;
   for (int side = 0; side < 2; ++side) {
     geometry_msgs::TransformStamped t;
     t.header.stamp = stamp;
     t.header.frame_id = base_frame;
     t.child_frame_id = UrdfWriter::wheelLink(side);
-    double z = 0.0;
-    UrdfWriter::wheelOrigin(model, side, t.transform.translation.x, t.transform.translation.y, z);
-    t.transform.translation.z = z;
+    geometry_msgs::Vector3& at = t.transform.translation;
+    UrdfWriter::wheelOrigin(wheel_separation, wheel_diameter, side, at.x, at.y, at.z);
     t.transform.rotation.w = 1.0;
     out.push_back(t);
   }
