@@ -6,6 +6,9 @@ namespace slam_plugins {
 
 namespace {
 constexpr int kNeighbours[8][2] = {{-1, -1}, {0, -1}, {1, -1}, {-1, 0}, {1, 0}, {-1, 1}, {0, 1}, {1, 1}};
+// The same steps as offsets inside a tile's row-major cells.
+constexpr int kTileSize = TileGrid<int>::kTileSize;
+constexpr int kTileOffsets[8] = {-kTileSize - 1, -kTileSize, -kTileSize + 1, -1, 1, kTileSize - 1, kTileSize, kTileSize + 1};
 }  // namespace
 
 DistanceField::DistanceField(const Options& options)
@@ -131,30 +134,32 @@ void DistanceField::lower(const CellIndex& c, const State& s) {
   constexpr int kMask = TileGrid<State>::kTileMask;
   const int ix = c.x & kMask, iy = c.y & kMask;
   if (ix > 0 && iy > 0 && ix < kMask && iy < kMask) {
-    // All neighbours in c's tile: one lookup for the lot.
+    // All neighbours in c's tile: one lookup for the lot, and the
+    // neighbour's offset to c's obstacle is c's offset minus the step.
     const int tx = TileGrid<State>::tileOf(c.x), ty = TileGrid<State>::tileOf(c.y);
-    State* st = nullptr;
-    float* dt = nullptr;
     const int centre = TileGrid<State>::indexInTile(c.x, c.y);
     const State* ro = state_.tileData(tx, ty);
-    for (const auto& d : kNeighbours) {
-      const int k = centre + d[1] * TileGrid<State>::kTileSize + d[0];
-      const State& sn = st ? st[k] : ro[k];
-      if (sn.flags & kRaiseFlag) continue;
-      const int dx = ox - (c.x + d[0]), dy = oy - (c.y + d[1]);
+    State* st = nullptr;
+    float* dt = nullptr;
+    for (int k = 0; k < 8; ++k) {
+      const int dx = s.dx - kNeighbours[k][0], dy = s.dy - kNeighbours[k][1];
       const int sq = squared(dx, dy);
       if (sq > max_squared_) continue;
+      const int at = centre + kTileOffsets[k];
+      const State sn = ro[at];
+      if (sn.flags & kRaiseFlag) continue;
       if (sn.dx != kNone && sq >= squared(sn.dx, sn.dy)) continue;
       if (!st) {
         st = state_.mutableTileData(tx, ty);
         dt = distance_.mutableTileData(tx, ty);
+        ro = st;
       }
-      State& w = st[k];
+      State& w = st[at];
       w.dx = static_cast<int8_t>(dx);
       w.dy = static_cast<int8_t>(dy);
       w.flags |= kQueuedFlag;
-      dt[k] = distances_[static_cast<std::size_t>(sq)];
-      push({c.x + d[0], c.y + d[1]}, sq);
+      dt[at] = distances_[static_cast<std::size_t>(sq)];
+      push({c.x + kNeighbours[k][0], c.y + kNeighbours[k][1]}, sq);
     }
     return;
   }

@@ -35,13 +35,10 @@ OccupancyMap::OccupancyMap(const Options& options)
 
 bool OccupancyMap::update(const CellIndex& c, double delta) {
   const float old = grid_.get(c);
-  const float now = static_cast<float>(
-      std::min(options_.max_log_odds, std::max(options_.min_log_odds, static_cast<double>(old) + delta)));
+  const float now = stepped(old, delta);
   if (now == old) return false;  // saturated: no write, so a shared tile stays shared
   grid_.at(c) = now;
-  if ((old > occupied_threshold_) != (now > occupied_threshold_)) return true;
-  // With hysteresis, crossing the lower threshold counts too.
-  return free_threshold_ < occupied_threshold_ && (old < free_threshold_) != (now < free_threshold_);
+  return flips(old, now);
 }
 
 void OccupancyMap::insert(const PointCloud& cloud, const Pose2D& pose, std::vector<CellChange>* changes) {
@@ -98,12 +95,26 @@ void OccupancyMap::insert(const PointCloud& cloud, const Pose2D& pose, std::vect
     return s.marks[static_cast<std::size_t>(cy - y0) * static_cast<std::size_t>(w) + static_cast<std::size_t>(cx - x0)];
   };
   const double hit = options_.hit, miss = options_.miss;
+  // update() with the last tile's cells at hand (rays stay in one tile for a while).
+  int cursor_tx = 0, cursor_ty = 0;
+  const float* cursor = nullptr;
+  bool cursor_valid = false;
   auto apply = [&](int cx, int cy, double delta) {
-    const CellIndex c{cx, cy};
-    if (update(c, delta) && changes) {
-      const float l = grid_.get(c);
-      changes->push_back({c, l > occupied_threshold_, l});
+    const int tx = TileGrid<float>::tileOf(cx), ty = TileGrid<float>::tileOf(cy);
+    if (!cursor_valid || tx != cursor_tx || ty != cursor_ty) {
+      cursor = grid_.tileData(tx, ty);
+      cursor_tx = tx;
+      cursor_ty = ty;
+      cursor_valid = true;
     }
+    const int k = TileGrid<float>::indexInTile(cx, cy);
+    const float old = cursor ? cursor[k] : grid_.background();
+    const float now = stepped(old, delta);
+    if (now == old) return;  // saturated: no write, so a shared tile stays shared
+    float* cells = grid_.mutableTileData(tx, ty);
+    cells[k] = now;
+    cursor = cells;
+    if (flips(old, now) && changes) changes->push_back({CellIndex{cx, cy}, now > occupied_threshold_, now});
   };
 
   // Hits first, so that the misses of other beams skip those cells.

@@ -35,53 +35,134 @@ void ScanMatcher::collectPoints(const PointCloud& cloud, double min_spacing, std
   }
 }
 
-void ScanMatcher::accumulate(const DistanceField& field, const std::vector<Point2D>& points, const Pose2D& pose,
-                             const Prior* prior, Normal& n) const {
-  const double c = std::cos(pose.theta), s = std::sin(pose.theta);
-  const RobustLoss& loss = options_.loss;
-  const double inlier = options_.inlier_distance;
+namespace {
+// The Gauss-Newton sums over the points at one pose.
+struct PointSums {
   double h00 = 0, h01 = 0, h02 = 0, h11 = 0, h12 = 0, h22 = 0, g0 = 0, g1 = 0, g2 = 0;
   double cost = 0, inliers = 0, wsq = 0, wsum = 0;
-  const bool cauchy = loss.kind == RobustLoss::Kind::kCauchy;
-  const double k2 = loss.scale * loss.scale, inv_k2 = 1.0 / k2;
-  double product = 1.0, log_sum = 0.0;
+};
+
+// Any loss, through its own functions.
+void sumPoints(const DistanceField& field, const std::vector<Point2D>& points, const Pose2D& pose,
+               const RobustLoss& loss, double inlier, PointSums& out) {
+  const double c = std::cos(pose.theta), s = std::sin(pose.theta);
+  PointSums t;
   for (const Point2D& p : points) {
     const double rx = c * p.x - s * p.y, ry = s * p.x + c * p.y;
     double gx, gy;
     const double r = field.interpolate(pose.x + rx, pose.y + ry, &gx, &gy);
     const double jt = gy * rx - gx * ry;  // d r / d θ
     const double w = loss.weight(r);
-    if (cauchy) {
-      // Σ log(1 + r²/k²) as the log of a product: one log per many points.
-      product *= 1.0 + r * r * inv_k2;
-      if (product > 1e200) {
-        log_sum += std::log(product);
-        product = 1.0;
-      }
+    t.cost += loss.cost(r);
+    t.inliers += r < inlier ? 1.0 : 0.0;
+    const double wgx = w * gx, wgy = w * gy, wjt = w * jt;
+    t.h00 += wgx * gx;
+    t.h01 += wgx * gy;
+    t.h02 += wgx * jt;
+    t.h11 += wgy * gy;
+    t.h12 += wgy * jt;
+    t.h22 += wjt * jt;
+    t.g0 += wgx * r;
+    t.g1 += wgy * r;
+    t.g2 += wjt * r;
+    t.wsq += w * r * r;
+    t.wsum += w;
+  }
+  out = t;
+}
+
+// The same sums for the Cauchy loss, the hot loop of every matcher: the
+// weight with one division, Σ log(1 + r²/k²) as the log of a product (one
+// log per many points), and pairs of independent sums in one SSE2 register.
+// Every lane does the scalar loop's operations in the scalar order, so the
+// sums are the same to the last bit as sumPoints' would be.
+void sumPointsCauchy(const DistanceField& field, const std::vector<Point2D>& points, const Pose2D& pose,
+                     double scale, double inlier, PointSums& out) {
+  typedef double V2 __attribute__((vector_size(16)));
+  typedef int I2 __attribute__((vector_size(8)));
+  const double c = std::cos(pose.theta), s = std::sin(pose.theta);
+  const double k2 = scale * scale, inv_k2 = 1.0 / k2;
+  const double inv = field.inverseResolution();
+  const double max_distance = static_cast<float>(field.maxDistance());
+  const V2 rot_x = {c, s}, rot_y = {-s, c}, origin = {pose.x, pose.y};
+  const V2 vinv = {inv, inv}, half = {0.5, 0.5}, one = {1.0, 1.0};
+  V2 h00_h01 = {0, 0}, h02_h12 = {0, 0}, h11_h22 = {0, 0}, g0_g1 = {0, 0}, g2_wsq = {0, 0};
+  double inliers = 0, wsum = 0, product = 1.0, log_sum = 0.0;
+  for (const Point2D& p : points) {
+    const V2 px = {p.x, p.x}, py = {p.y, p.y};
+    const V2 rxy = rot_x * px + rot_y * py;  // (c x - s y, s x + c y)
+    const V2 uv = (origin + rxy) * vinv - half;
+    // floor() as interpolate() does it.
+    I2 ij = __builtin_convertvector(uv, I2);
+    ij += __builtin_convertvector(uv < __builtin_convertvector(ij, V2), I2);
+    const V2 a = uv - __builtin_convertvector(ij, V2);  // (ax, ay)
+    float d00, d10, d01, d11;
+    double r;
+    V2 g;
+    if (field.corners(ij[0], ij[1], d00, d10, d01, d11)) {
+      const V2 b = one - a;  // (bx, by)
+      const V2 b_swapped = {b[1], b[0]}, a_swapped = {a[1], a[0]};
+      const V2 diff1 = {static_cast<double>(d10 - d00), static_cast<double>(d01 - d00)};
+      const V2 diff2 = {static_cast<double>(d11 - d01), static_cast<double>(d11 - d10)};
+      g = (b_swapped * diff1 + a_swapped * diff2) * vinv;
+      const V2 bx = {b[0], b[0]}, ax = {a[0], a[0]};
+      const V2 low = {static_cast<double>(d00), static_cast<double>(d01)};
+      const V2 high = {static_cast<double>(d10), static_cast<double>(d11)};
+      const V2 m = bx * low + ax * high;
+      r = b[1] * m[0] + a[1] * m[1];
     } else {
-      cost += loss.cost(r);
+      g = V2{0.0, 0.0};
+      r = max_distance;
+    }
+    const double gx = g[0], gy = g[1];
+    const double jt = gy * rxy[0] - gx * rxy[1];  // d r / d θ
+    const double q = k2 + r * r;
+    const double w = k2 / q;
+    product *= q * inv_k2;
+    if (product > 1e200) {
+      log_sum += std::log(product);
+      product = 1.0;
     }
     inliers += r < inlier ? 1.0 : 0.0;
-    const double wgx = w * gx, wgy = w * gy, wjt = w * jt;
-    h00 += wgx * gx;
-    h01 += wgx * gy;
-    h02 += wgx * jt;
-    h11 += wgy * gy;
-    h12 += wgy * jt;
-    h22 += wjt * jt;
-    g0 += wgx * r;
-    g1 += wgy * r;
-    g2 += wjt * r;
-    wsq += w * r * r;
+    const V2 wg = V2{w, w} * g;  // (wgx, wgy)
+    const double wjt = w * jt;
+    h00_h01 += V2{wg[0], wg[0]} * g;
+    h02_h12 += wg * V2{jt, jt};
+    h11_h22 += V2{wg[1], wjt} * V2{gy, jt};
+    g0_g1 += wg * V2{r, r};
+    g2_wsq += V2{wjt, w * r} * V2{r, r};
     wsum += w;
   }
-  if (cauchy) cost = k2 * (log_sum + std::log(product));
-  n.h << h00, h01, h02, h01, h11, h12, h02, h12, h22;
-  n.g << g0, g1, g2;
-  n.cost = cost;
-  n.inliers = inliers;
-  n.weighted_squares = wsq;
-  n.weights = wsum;
+  out.h00 = h00_h01[0];
+  out.h01 = h00_h01[1];
+  out.h02 = h02_h12[0];
+  out.h12 = h02_h12[1];
+  out.h11 = h11_h22[0];
+  out.h22 = h11_h22[1];
+  out.g0 = g0_g1[0];
+  out.g1 = g0_g1[1];
+  out.g2 = g2_wsq[0];
+  out.wsq = g2_wsq[1];
+  out.cost = k2 * (log_sum + std::log(product));
+  out.inliers = inliers;
+  out.wsum = wsum;
+}
+}  // namespace
+
+void ScanMatcher::accumulate(const DistanceField& field, const std::vector<Point2D>& points, const Pose2D& pose,
+                             const Prior* prior, Normal& n) const {
+  PointSums t;
+  if (options_.loss.kind == RobustLoss::Kind::kCauchy) {
+    sumPointsCauchy(field, points, pose, options_.loss.scale, options_.inlier_distance, t);
+  } else {
+    sumPoints(field, points, pose, options_.loss, options_.inlier_distance, t);
+  }
+  n.h << t.h00, t.h01, t.h02, t.h01, t.h11, t.h12, t.h02, t.h12, t.h22;
+  n.g << t.g0, t.g1, t.g2;
+  n.cost = t.cost;
+  n.inliers = t.inliers;
+  n.weighted_squares = t.wsq;
+  n.weights = t.wsum;
   if (prior) {
     const Eigen::Vector3d e(pose.x - prior->pose.x, pose.y - prior->pose.y,
                             wheelchair_hw::normalizeAngle(pose.theta - prior->pose.theta));

@@ -28,6 +28,19 @@ void SlamBackendBase::configure(const SlamConfig& config) {
   configured_ = true;
 }
 
+void SlamBackendBase::BeamDirections::update(const Scan& scan) {
+  if (scan.angle_min == angle_min && scan.angle_increment == angle_increment && cos.size() == scan.ranges.size()) return;
+  angle_min = scan.angle_min;
+  angle_increment = scan.angle_increment;
+  cos.resize(scan.ranges.size());
+  sin.resize(scan.ranges.size());
+  for (std::size_t i = 0; i < scan.ranges.size(); ++i) {
+    const double a = scan.angle_min + static_cast<double>(i) * scan.angle_increment;
+    cos[i] = std::cos(a);
+    sin[i] = std::sin(a);
+  }
+}
+
 Pose2D SlamBackendBase::track(const PointCloud&, const Pose2D& predicted, const Pose2D&) { return predicted; }
 
 PointCloud SlamBackendBase::buildCloud(const Pose2D& odometry, double stamp) {
@@ -43,12 +56,13 @@ PointCloud SlamBackendBase::buildCloud(const Pose2D& odometry, double stamp) {
     const double hi = std::min(options_.max_range, s.scan.mount.max_range);
     const double c = std::cos(g.origin.theta), sn = std::sin(g.origin.theta);
     g.hits.reserve(s.scan.ranges.size());
+    const double* beam_cos = s.directions.cos.data();
+    const double* beam_sin = s.directions.sin.data();
     for (std::size_t i = 0; i < s.scan.ranges.size(); ++i) {
       const double r = s.scan.ranges[i];
       if (std::isnan(r) || r < lo) continue;  // NaN, negative, -inf, too close
-      const double a = s.scan.angle_min + static_cast<double>(i) * s.scan.angle_increment;
       const double range = r >= hi ? hi : r;
-      const double px = range * std::cos(a), py = range * std::sin(a);
+      const double px = range * beam_cos[i], py = range * beam_sin[i];
       const Point2D p{g.origin.x + c * px - sn * py, g.origin.y + sn * px + c * py};
       (r >= hi ? g.misses : g.hits).push_back(p);
     }
@@ -75,10 +89,14 @@ bool SlamBackendBase::addScan(const Scan& scan, const Pose2D& odometry) {
     if (s.name == scan.mount.name) {
       s.scan = scan;
       s.odometry = odometry;
+      s.directions.update(scan);
       found = true;
     }
   }
-  if (!found) latest_.push_back({scan.mount.name, scan, odometry});
+  if (!found) {
+    latest_.push_back({scan.mount.name, scan, odometry, BeamDirections()});
+    latest_.back().directions.update(scan);
+  }
 
   const bool first = keyframes_.empty();
   const Pose2D predicted =

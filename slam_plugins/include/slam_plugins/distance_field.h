@@ -56,25 +56,15 @@ class DistanceField {
   // The nearest obstacle cell; false when none is within max_distance.
   bool nearestObstacle(const CellIndex& c, CellIndex& obstacle) const;
 
-  // Distance at a map point (m), bilinear between cell centres, and its
-  // gradient (dimensionless) when gx, gy are given.
-  double interpolate(double x, double y, double* gx = nullptr, double* gy = nullptr) const {
-    const double u = x * inv_resolution_ - 0.5, v = y * inv_resolution_ - 0.5;
-    // floor() without the library call (maps are far smaller than 2^31 cells).
-    int i = static_cast<int>(u), j = static_cast<int>(v);
-    i -= u < i ? 1 : 0;
-    j -= v < j ? 1 : 0;
-    const double ax = u - i, ay = v - j;
-    float d00, d10, d01, d11;
+  // The distances of cells (i, j), (i + 1, j), (i, j + 1) and (i + 1, j + 1);
+  // false, with nothing written, when all four lie in one absent tile (they
+  // read max_distance).
+  bool corners(int i, int j, float& d00, float& d10, float& d01, float& d11) const {
     constexpr int kMask = TileGrid<float>::kTileMask;
     if ((i & kMask) != kMask && (j & kMask) != kMask) {
       // All four in one tile: one lookup.
       const float* t = distance_.tileData(TileGrid<float>::tileOf(i), TileGrid<float>::tileOf(j));
-      if (!t) {
-        if (gx) *gx = 0.0;
-        if (gy) *gy = 0.0;
-        return max_distance_;
-      }
+      if (!t) return false;
       const float* p = t + TileGrid<float>::indexInTile(i, j);
       d00 = p[0];
       d10 = p[1];
@@ -85,6 +75,25 @@ class DistanceField {
       d10 = distance_.get(i + 1, j);
       d01 = distance_.get(i, j + 1);
       d11 = distance_.get(i + 1, j + 1);
+    }
+    return true;
+  }
+  double inverseResolution() const { return inv_resolution_; }
+
+  // Distance at a map point (m), bilinear between cell centres, and its
+  // gradient (dimensionless) when gx, gy are given.
+  double interpolate(double x, double y, double* gx = nullptr, double* gy = nullptr) const {
+    const double u = x * inv_resolution_ - 0.5, v = y * inv_resolution_ - 0.5;
+    // floor() without the library call (maps are far smaller than 2^31 cells).
+    int i = static_cast<int>(u), j = static_cast<int>(v);
+    i -= u < i ? 1 : 0;
+    j -= v < j ? 1 : 0;
+    const double ax = u - i, ay = v - j;
+    float d00, d10, d01, d11;
+    if (!corners(i, j, d00, d10, d01, d11)) {
+      if (gx) *gx = 0.0;
+      if (gy) *gy = 0.0;
+      return max_distance_;
     }
     const double bx = 1.0 - ax, by = 1.0 - ay;
     if (gx) *gx = (by * (d10 - d00) + ay * (d11 - d01)) * inv_resolution_;

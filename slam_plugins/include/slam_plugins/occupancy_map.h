@@ -1,5 +1,6 @@
 #pragma once
 
+#include <algorithm>
 #include <cmath>
 #include <cstdint>
 #include <vector>
@@ -87,6 +88,17 @@ class OccupancyMap {
   std::size_t memoryBytes() const { return grid_.memoryBytes(); }
 
  private:
+  // The clamped log-odds after adding delta to old, and whether that flips
+  // the cell's state as update() reports it.
+  float stepped(float old, double delta) const {
+    return static_cast<float>(std::min(options_.max_log_odds, std::max(options_.min_log_odds, static_cast<double>(old) + delta)));
+  }
+  bool flips(float old, float now) const {
+    if ((old > occupied_threshold_) != (now > occupied_threshold_)) return true;
+    // With hysteresis, crossing the lower threshold counts too.
+    return free_threshold_ < occupied_threshold_ && (old < free_threshold_) != (now < free_threshold_);
+  }
+
   // Per-insert scratch: one mark per cell of the cloud's bounding box. Not
   // part of the map's value: copies start with none.
   struct Scratch {

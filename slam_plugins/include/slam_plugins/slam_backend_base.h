@@ -44,10 +44,17 @@ class SlamBackendBase : public SlamBackend {
   const std::vector<wheelchair_hw::Pose2D>& onlineKeyframes() const { return keyframes_; }
 
  private:
+  // cos and sin of each beam's angle, recomputed when the scan's angles change.
+  struct BeamDirections {
+    double angle_min = 0.0, angle_increment = 0.0;
+    std::vector<double> cos, sin;
+    void update(const wheelchair_hw::Scan& scan);
+  };
   struct SensorScan {
     std::string name;
     wheelchair_hw::Scan scan;
     wheelchair_hw::Pose2D odometry;  // at its stamp
+    BeamDirections directions;
   };
   struct Entry {
     double stamp;
