@@ -96,13 +96,16 @@ void OccupancyMap::insert(const PointCloud& cloud, const Pose2D& pose, std::vect
   };
   const double hit = options_.hit, miss = options_.miss;
   // update() with the last tile's cells at hand (rays stay in one tile for a while).
+  // (writable: the same tile once written to, then allocated and not shared.)
   int cursor_tx = 0, cursor_ty = 0;
   const float* cursor = nullptr;
+  float* writable = nullptr;
   bool cursor_valid = false;
   auto apply = [&](int cx, int cy, double delta) {
     const int tx = TileGrid<float>::tileOf(cx), ty = TileGrid<float>::tileOf(cy);
     if (!cursor_valid || tx != cursor_tx || ty != cursor_ty) {
       cursor = grid_.tileData(tx, ty);
+      writable = nullptr;
       cursor_tx = tx;
       cursor_ty = ty;
       cursor_valid = true;
@@ -111,9 +114,8 @@ void OccupancyMap::insert(const PointCloud& cloud, const Pose2D& pose, std::vect
     const float old = cursor ? cursor[k] : grid_.background();
     const float now = stepped(old, delta);
     if (now == old) return;  // saturated: no write, so a shared tile stays shared
-    float* cells = grid_.mutableTileData(tx, ty);
-    cells[k] = now;
-    cursor = cells;
+    if (!writable) cursor = writable = grid_.mutableTileData(tx, ty);
+    writable[k] = now;
     if (flips(old, now) && changes) changes->push_back({CellIndex{cx, cy}, now > occupied_threshold_, now});
   };
 
