@@ -2,7 +2,7 @@
 <package format="2">
   <name>wheelchair_tests</name>
   <version>0.1.0</version>
-  <description>Sim-in-the-loop rostests of the deployed graph: the full stack driving a circuit, exploration, rviz under Xvfb.</description>
+  <description>Rostests of the deployed graph: the full stack driving a circuit in simulation, exploration, rviz under Xvfb, the onboard profile on the device emulators, the placement optimisation.</description>
   <maintainer email="dev@wheelchair.local">wheelchair developers</maintainer>
   <license>BSD-3-Clause</license>
   <buildtool_depend>catkin</buildtool_depend>
@@ -14,4 +14,8 @@
   <test_depend>nav_msgs</test_depend>
   <test_depend>geometry_msgs</test_depend>
   <test_depend>rviz</test_depend>
+  <test_depend>wheelchair_hw</test_depend>
+  <test_depend>placement_opt</test_depend>
+  <test_depend>sensor_msgs</test_depend>
+  <test_depend>python3-yaml</test_depend>
 </package>

@@ -3,9 +3,12 @@
      in one nodelet manager. ROS is bound to this machine (ROS_HOSTNAME localhost) unless
      ros_hostname is given, e.g. the chair's address on a network rviz should reach.
        roslaunch wheelchair_launch onboard.launch hardware:=$(rospack find wheelchair_launch)/config/hardware.yaml
-       roslaunch wheelchair_launch onboard.launch hardware:=/etc/wheelchair/hw.yaml explore:=true -->
+       roslaunch wheelchair_launch onboard.launch hardware:=/etc/wheelchair/hw.yaml explore:=true
+     hardware_overrides (YAML text) changes single keys of the hardware YAML, e.g. the devices:
+       roslaunch wheelchair_launch onboard.launch hardware_overrides:="{base: {device: /dev/ttyACM0}}" -->
 <launch>
   <arg name="hardware" default="$(find wheelchair_launch)/config/hardware.yaml"/>  <!-- Hw parameters -->
+  <arg name="hardware_overrides" default=""/>  <!-- Hw parameters loaded after the hardware YAML -->
   <arg name="sensors" default="$(find placement_opt)/config/intellwheels_baseline.yaml"/>  <!-- LiDAR mounts -->
   <arg name="model" default=""/>
   <arg name="scan_topics" default="[laser_front_right/scan, laser_back_left/scan]"/>
@@ -27,6 +30,7 @@
   <include file="$(find wheelchair_hw)/launch/hw.launch">
     <arg name="backend" value="real"/>
     <arg name="config" value="$(arg hardware)"/>
+    <arg name="overrides" value="$(arg hardware_overrides)"/>
     <arg name="sensors" value="$(arg sensors)"/>
     <arg name="model" value="$(arg model)"/>
     <arg name="manager" value="$(arg manager)"/>

@@ -18,6 +18,10 @@
 
   <!-- real: one LiDAR from these arguments, or everything from ~config. -->
   <arg name="config" default=""/>               <!-- YAML of the Hw parameters, loaded into ~ -->
+  <!-- YAML text loaded into ~ after config, replacing single keys of it, e.g. the devices:
+       overrides:="{base: {device: /dev/ttyACM1}}". Not the keys set by arguments here
+       (roslaunch sets a node's param tags after its rosparam ones). -->
+  <arg name="overrides" default=""/>
   <arg name="lidar" default="laser"/>
   <arg name="lidar_device" default="/dev/ttyUSB0"/>
   <arg name="lidar_model" default="A2M8"/>      <!-- A1 | A2M8 | A2M7 | A3: picks the baud rate -->
@@ -57,6 +61,7 @@
       <param name="sim/noise" value="$(arg noise)"/>
       <param name="sim/seed" value="$(arg seed)"/>
       <rosparam if="$(eval config != '')" command="load" file="$(arg config)"/>
+      <rosparam if="$(eval overrides != '')" subst_value="true">$(arg overrides)</rosparam>
     </node>
   </group>
 
@@ -83,6 +88,7 @@
       <param if="$(eval config == '')" name="base/ticks_per_rev" value="$(arg ticks_per_rev)"/>
       <param if="$(eval config == '')" name="base/watchdog_timeout" value="$(arg watchdog_timeout)"/>
       <rosparam if="$(eval config != '')" command="load" file="$(arg config)"/>
+      <rosparam if="$(eval overrides != '')" subst_value="true">$(arg overrides)</rosparam>
     </node>
   </group>
 
