@@ -109,6 +109,36 @@ std::size_t DistanceField::update() {
 // a vanished obstacle is cleared and raised in turn; neighbours that still
 // refer to a live obstacle are queued to lower into the cleared region.
 void DistanceField::raise(const CellIndex& c) {
+  constexpr int kMask = TileGrid<State>::kTileMask;
+  const int ix = c.x & kMask, iy = c.y & kMask;
+  if (ix > 0 && iy > 0 && ix < kMask && iy < kMask) {
+    // All neighbours in c's tile, which is written to anyway (c's own flag).
+    const int tx = TileGrid<State>::tileOf(c.x), ty = TileGrid<State>::tileOf(c.y);
+    const int centre = TileGrid<State>::indexInTile(c.x, c.y);
+    State* st = state_.mutableTileData(tx, ty);
+    float* dt = nullptr;
+    for (int k = 0; k < 8; ++k) {
+      State& sn = st[centre + kTileOffsets[k]];
+      if (sn.dx == kNone || (sn.flags & kRaiseFlag)) continue;
+      const int old = squared(sn.dx, sn.dy);
+      const CellIndex n{c.x + kNeighbours[k][0], c.y + kNeighbours[k][1]};
+      if (!(state_.get(n.x + sn.dx, n.y + sn.dy).flags & kObstacleFlag)) {
+        sn.dx = sn.dy = kNone;
+        const float* dro = dt ? dt : distance_.tileData(tx, ty);
+        if (dro && dro[centre + kTileOffsets[k]] != max_distance_) {
+          if (!dt) dt = distance_.mutableTileData(tx, ty);
+          dt[centre + kTileOffsets[k]] = max_distance_;
+        }
+        sn.flags = static_cast<uint8_t>((sn.flags & ~kQueuedFlag) | kRaiseFlag);
+        push(n, old);
+      } else if (!(sn.flags & kQueuedFlag)) {
+        sn.flags |= kQueuedFlag;
+        push(n, old);
+      }
+    }
+    st[centre].flags &= static_cast<uint8_t>(~kRaiseFlag);
+    return;
+  }
   for (const auto& d : kNeighbours) {
     const CellIndex n{c.x + d[0], c.y + d[1]};
     const State& sn = state_.get(n);

@@ -88,6 +88,7 @@ void sumPointsCauchy(const DistanceField& field, const std::vector<Point2D>& poi
   const V2 vinv = {inv, inv}, half = {0.5, 0.5}, one = {1.0, 1.0};
   V2 h00_h01 = {0, 0}, h02_h12 = {0, 0}, h11_h22 = {0, 0}, g0_g1 = {0, 0}, g2_wsq = {0, 0};
   double inliers = 0, wsum = 0, product = 1.0, log_sum = 0.0;
+  DistanceField::TileCursor cursor;
   for (const Point2D& p : points) {
     const V2 px = {p.x, p.x}, py = {p.y, p.y};
     const V2 rxy = rot_x * px + rot_y * py;  // (c x - s y, s x + c y)
@@ -99,7 +100,7 @@ void sumPointsCauchy(const DistanceField& field, const std::vector<Point2D>& poi
     float d00, d10, d01, d11;
     double r;
     V2 g;
-    if (field.corners(ij[0], ij[1], d00, d10, d01, d11)) {
+    if (field.corners(ij[0], ij[1], d00, d10, d01, d11, cursor)) {
       const V2 b = one - a;  // (bx, by)
       const V2 b_swapped = {b[1], b[0]}, a_swapped = {a[1], a[0]};
       const V2 diff1 = {static_cast<double>(d10 - d00), static_cast<double>(d01 - d00)};

@@ -56,16 +56,29 @@ class DistanceField {
   // The nearest obstacle cell; false when none is within max_distance.
   bool nearestObstacle(const CellIndex& c, CellIndex& obstacle) const;
 
+  // The last tile corners() looked up (points of a scan mostly fall in the
+  // same tile as the one before); valid until the field changes.
+  struct TileCursor {
+    int tx = 0, ty = 0;
+    bool valid = false;
+    const float* cells = nullptr;
+  };
   // The distances of cells (i, j), (i + 1, j), (i, j + 1) and (i + 1, j + 1);
   // false, with nothing written, when all four lie in one absent tile (they
   // read max_distance).
-  bool corners(int i, int j, float& d00, float& d10, float& d01, float& d11) const {
+  bool corners(int i, int j, float& d00, float& d10, float& d01, float& d11, TileCursor& cursor) const {
     constexpr int kMask = TileGrid<float>::kTileMask;
     if ((i & kMask) != kMask && (j & kMask) != kMask) {
       // All four in one tile: one lookup.
-      const float* t = distance_.tileData(TileGrid<float>::tileOf(i), TileGrid<float>::tileOf(j));
-      if (!t) return false;
-      const float* p = t + TileGrid<float>::indexInTile(i, j);
+      const int tx = TileGrid<float>::tileOf(i), ty = TileGrid<float>::tileOf(j);
+      if (!cursor.valid || tx != cursor.tx || ty != cursor.ty) {
+        cursor.cells = distance_.tileData(tx, ty);
+        cursor.tx = tx;
+        cursor.ty = ty;
+        cursor.valid = true;
+      }
+      if (!cursor.cells) return false;
+      const float* p = cursor.cells + TileGrid<float>::indexInTile(i, j);
       d00 = p[0];
       d10 = p[1];
       d01 = p[TileGrid<float>::kTileSize];
@@ -77,6 +90,10 @@ class DistanceField {
       d11 = distance_.get(i + 1, j + 1);
     }
     return true;
+  }
+  bool corners(int i, int j, float& d00, float& d10, float& d01, float& d11) const {
+    TileCursor cursor;
+    return corners(i, j, d00, d10, d01, d11, cursor);
   }
   double inverseResolution() const { return inv_resolution_; }
 
