@@ -432,7 +432,7 @@ double Costmap::obstacleDistance(int cx, int cy) const {
 
 double Costmap::maxObstacleDistance() const { return cap_cells_ * resolution_; }
 
-template <typename Visit>
+template <bool kSkipClear, typename Visit>
 bool Costmap::visitFootprint(const Pose2D& pose, Visit&& visit) const {
   constexpr std::size_t kLocal = 32;
   const std::size_t n = footprint_cells_.size();
@@ -464,6 +464,14 @@ bool Costmap::visitFootprint(const Pose2D& pose, Visit&& visit) const {
   // The outline: every cell an edge passes through.
   for (std::size_t a = 0; a < n; ++a) {
     const std::size_t b = a + 1 == n ? 0 : a + 1;
+    if (kSkipClear) {
+      // Every cell the edge crosses has its centre within half the edge plus
+      // a diagonal of the centre of the cell holding the edge's midpoint.
+      const double du = u[b] - u[a], dv = v[b] - v[a];
+      const int mi = static_cast<int>(u[a] + 0.5 * du), mj = static_cast<int>(v[a] + 0.5 * dv);
+      const double reach = 0.5 * std::sqrt(du * du + dv * dv) + kDiagonal;
+      if (static_cast<double>(sq_dist_[index(mi, mj)]) > reach * reach) continue;
+    }
     if (detail::traverseSegment(u[a], v[a], u[b], v[b], [&](int i, int j) { return visit(index(i, j)); })) {
       return true;
     }
@@ -483,6 +491,11 @@ bool Costmap::visitFootprint(const Pose2D& pose, Visit&& visit) const {
     for (std::size_t p = 0; p + 1 < m; p += 2) {
       const int i0 = std::max(0, static_cast<int>(std::ceil(xs[p] - 0.5)));
       const int i1 = std::min(width_ - 1, static_cast<int>(std::floor(xs[p + 1] - 0.5)));
+      if (kSkipClear && i0 <= i1) {
+        // No lethal cell in the run when the nearest one is farther from its middle cell than its ends are.
+        const int mid = (i0 + i1) / 2, reach = std::max(mid - i0, i1 - mid);
+        if (sq_dist_[base + static_cast<std::size_t>(mid)] > reach * reach) continue;
+      }
       for (int i = i0; i <= i1; ++i) {
         if (visit(base + static_cast<std::size_t>(i))) return true;
       }
@@ -503,14 +516,14 @@ bool Costmap::footprintInCollision(const Pose2D& pose) const {
     const double r = circumscribed_cells_;
     if (pu - r >= 0.0 && pv - r >= 0.0 && pu + r < width_ && pv + r < height_) return false;
   }
-  return visitFootprint(pose, [this](std::size_t i) { return cost_[i] == kLethal; });
+  return visitFootprint<true>(pose, [this](std::size_t i) { return cost_[i] == kLethal; });
 }
 
 uint8_t Costmap::footprintCost(const Pose2D& pose) const {
   if (!finite(pose)) return kLethal;
   uint8_t worst = kFree;
   bool unknown = false;
-  const bool stopped = visitFootprint(pose, [&](std::size_t i) {
+  const bool stopped = visitFootprint<false>(pose, [&](std::size_t i) {
     const uint8_t c = cost_[i];
     if (c == kLethal) return true;
     if (c == kUnknown) {

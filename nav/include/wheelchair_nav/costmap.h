@@ -140,8 +140,10 @@ class Costmap {
   void refresh();
   uint8_t cellCost(std::size_t i) const;
   // Visits the cells under the footprint until visit(index) returns true;
-  // true when stopped or the footprint leaves the map.
-  template <typename Visit>
+  // true when stopped or the footprint leaves the map. kSkipClear: skips the
+  // outline edges and rows that the distance field shows hold no lethal cell
+  // (for a visit that looks for lethal cells only).
+  template <bool kSkipClear, typename Visit>
   bool visitFootprint(const wheelchair_hw::Pose2D& pose, Visit&& visit) const;
 
   Options options_;
