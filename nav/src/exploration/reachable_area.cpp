@@ -2,7 +2,6 @@
 
 #include <algorithm>
 #include <cmath>
-#include <deque>
 #include <stdexcept>
 
 #include "wheelchair_sim/obstacle_grid.h"
@@ -64,54 +63,108 @@ ReachableArea::Result ReachableArea::compute(const OccupancyGrid& world, const P
     outer = fp.radiusAbout(0.0, 0.0) / res + 1.0;
     inner = fp.distanceToBoundary(0.0, 0.0) / res;
   }
-  auto collides = [&](int cx, int cy, int k) {
-    if (obstacles.occupied(cx, cy)) return true;
-    if (fp.empty()) return false;
+  // Cells where the footprint fits at every heading ("open": the chair turns
+  // freely there, so all headings are one state) or at none; the rest are
+  // checked per heading.
+  enum : uint8_t { kMixed = 0, kOpen = 1, kBlocked = 2 };
+  auto classOf = [&](int cx, int cy) -> uint8_t {
+    if (obstacles.occupied(cx, cy)) return kBlocked;
+    if (fp.empty()) return kOpen;
     const float d = obstacles.distance(cx, cy);
-    if (d >= outer) return false;
-    if (d < inner) return true;
+    if (d >= outer) return kOpen;
+    if (d < inner) return kBlocked;
+    return kMixed;
+  };
+  // The footprint's cells per heading as row runs (the offsets come row by row).
+  struct Run {
+    int dy, dx0, dx1;
+  };
+  std::vector<std::vector<Run>> runs(k_count);
+  for (int k = 0; k < k_count; ++k) {
     for (const Offset& o : offsets[k]) {
-      const int x = cx + o.dx, y = cy + o.dy;
-      if (obstacles.inside(x, y) && obstacles.occupied(x, y)) return true;
+      std::vector<Run>& rk = runs[k];
+      if (!rk.empty() && rk.back().dy == o.dy && rk.back().dx1 + 1 == o.dx) {
+        rk.back().dx1 = o.dx;
+      } else {
+        rk.push_back({o.dy, o.dx, o.dx});
+      }
+    }
+  }
+  auto collides = [&](int cx, int cy, int k) {
+    for (const Run& run : runs[k]) {
+      const int y = cy + run.dy, x0 = cx + run.dx0, x1 = cx + run.dx1;
+      // No obstacle in the run when the nearest one is farther from its middle cell than its ends are.
+      const int mid = (x0 + x1) / 2, reach = std::max(mid - x0, x1 - mid);
+      if (obstacles.inside(mid, y) && obstacles.distance(mid, y) > static_cast<float>(reach)) continue;
+      for (int x = x0; x <= x1; ++x) {
+        if (obstacles.inside(x, y) && obstacles.occupied(x, y)) return true;
+      }
     }
     return false;
   };
 
-  // 0 not looked at, 1 free and reached, 2 in collision.
-  std::vector<uint8_t> state(cells * static_cast<std::size_t>(k_count), 0);
-  auto id = [&](int cx, int cy, int k) { return world.index(cx, cy) * static_cast<std::size_t>(k_count) + k; };
-  std::deque<std::size_t> queue;
-  auto visit = [&](int cx, int cy, int k) {
-    std::size_t i = id(cx, cy, k);
-    if (state[i] != 0) return;
+  // Per heading of a mixed cell, and once for an open cell: 0 not looked at,
+  // 1 free and reached, 2 in collision. A queue entry is cell * (K + 1) + k,
+  // k = K for an open cell.
+  const std::size_t kk = static_cast<std::size_t>(k_count);
+  std::vector<uint8_t> state(cells * kk, 0), open_state(cells, 0);
+  std::vector<uint8_t> cell_class(cells);
+  for (int y = 0; y < world.height(); ++y) {
+    for (int x = 0; x < world.width(); ++x) cell_class[world.index(x, y)] = classOf(x, y);
+  }
+  std::vector<std::size_t> queue;  // FIFO by a read position
+  std::size_t head = 0;
+  auto visitHeading = [&](std::size_t cell, int cx, int cy, int k) {
+    uint8_t& st = state[cell * kk + static_cast<std::size_t>(k)];
+    if (st != 0) return;
     if (collides(cx, cy, k)) {
-      state[i] = 2;
+      st = 2;
       return;
     }
-    state[i] = 1;
-    queue.push_back(i);
+    st = 1;
+    queue.push_back(cell * (kk + 1) + static_cast<std::size_t>(k));
+  };
+  // Arrives at (cx, cy) with heading k; k < 0: any heading (from an open cell).
+  auto arrive = [&](int cx, int cy, int k) {
+    const std::size_t cell = world.index(cx, cy);
+    switch (cell_class[cell]) {
+      case kBlocked:
+        return;
+      case kOpen:
+        if (!open_state[cell]) {
+          open_state[cell] = 1;
+          queue.push_back(cell * (kk + 1) + kk);
+        }
+        return;
+      default:
+        if (k >= 0) {
+          visitHeading(cell, cx, cy, k);
+        } else {
+          for (int h = 0; h < k_count; ++h) visitHeading(cell, cx, cy, h);
+        }
+    }
   };
   const double turn = wheelchair_hw::normalizeAngle(start.theta);
   const int k0 = ((static_cast<int>(std::lround(turn / (2.0 * M_PI) * k_count)) % k_count) + k_count) % k_count;
-  visit(sx, sy, k0);
-  for (int dk = 1; queue.empty() && dk <= k_count / 2; ++dk) {  // the nearest heading that fits
-    visit(sx, sy, (k0 + dk) % k_count);
-    if (queue.empty()) visit(sx, sy, (k0 - dk + k_count) % k_count);
+  arrive(sx, sy, k0);
+  for (int dk = 1; head == queue.size() && dk <= k_count / 2; ++dk) {  // the nearest heading that fits
+    arrive(sx, sy, (k0 + dk) % k_count);
+    if (head == queue.size()) arrive(sx, sy, (k0 - dk + k_count) % k_count);
   }
-  while (!queue.empty()) {
-    const std::size_t i = queue.front();
-    queue.pop_front();
-    const int k = static_cast<int>(i % k_count);
-    const std::size_t cell = i / k_count;
+  while (head < queue.size()) {
+    const std::size_t e = queue[head++];
+    const std::size_t cell = e / (kk + 1);
+    const int k = static_cast<int>(e % (kk + 1));
     const int cx = static_cast<int>(cell % world.width()), cy = static_cast<int>(cell / world.width());
     r.positions[cell] = 1;
-    if (k_count > 1) {
-      visit(cx, cy, (k + 1) % k_count);
-      visit(cx, cy, (k + k_count - 1) % k_count);
+    const bool open = k == k_count;
+    if (!open && k_count > 1) {
+      visitHeading(cell, cx, cy, (k + 1) % k_count);
+      visitHeading(cell, cx, cy, (k + k_count - 1) % k_count);
     }
     for (int dy = -1; dy <= 1; ++dy) {
       for (int dx = -1; dx <= 1; ++dx) {
-        if ((dx || dy) && world.inside(cx + dx, cy + dy)) visit(cx + dx, cy + dy, k);
+        if ((dx || dy) && world.inside(cx + dx, cy + dy)) arrive(cx + dx, cy + dy, open ? -1 : k);
       }
     }
   }
