@@ -114,6 +114,29 @@ TEST(Navigator, FallsBackToTheGridPathWhenOmplRunsOutOfTime) {
   EXPECT_EQ(r.collisions, 0);
 }
 
+TEST(Navigator, APeriodicReplanThatRunsOutOfTimeKeepsThePath) {
+  // Every replan while following times out (the goal plan does not): the
+  // chair keeps its path to the goal instead of starting recoveries.
+  const OccupancyGrid map = room(1.4);
+  Costmap costmap(map);
+  Navigator::Options o;
+  o.replan_time_limit_s = 1e-4;
+  o.replan_interval_s = 2.0;
+  Navigator nav(o);
+  const Pose2D goal{10.0, 6.0, M_PI / 2};
+  const Outcome r = navigate(map, costmap, nav, {2.0, 2.0, 0.0}, goal, 120.0);
+  EXPECT_EQ(r.state, Navigator::State::kSucceeded) << r.reason;
+  EXPECT_GT(r.time_s, 3.0 * o.replan_interval_s);  // so several replans failed on the way
+  EXPECT_EQ(r.recoveries, 0);
+  EXPECT_EQ(r.collisions, 0);
+  EXPECT_THROW(Navigator([] {
+                 Navigator::Options bad;
+                 bad.replan_time_limit_s = -1.0;
+                 return bad;
+               }()),
+               std::invalid_argument);
+}
+
 // The small room (20 x 8 m inside); the chair starts in its north-east corner,
 // too close to the walls to turn on the spot, facing every way in turn.
 TEST(Navigator, LeavesACornerWhateverWayItFaces) {

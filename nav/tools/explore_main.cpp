@@ -4,10 +4,11 @@
 // against the ground truth, CPU and memory). Exit 2 on bad input.
 //
 //   explore [--world NAME] [--slam BACKEND] [--slam-config YAML] [--time-limit S]
-//           [--seed N] [--planner grid|ompl] [--plan-time S] [--max-range M] [--sensors YAML]
+//           [--seed N] [--planner grid|ompl] [--plan-time S] [--replan-time S] [--max-range M] [--sensors YAML]
 //           [--potential-scale K] [--gain-scale K] [--min-frontier-size M] [--out DIR]
 //
-// --plan-time: the OMPL planner's limit per plan (wall s; default 0.5).
+// --plan-time: the OMPL planner's limit per goal plan (wall s; default 0.5);
+// --replan-time: its limit for the replans while following (default: --plan-time).
 // --potential-scale, --gain-scale, --min-frontier-size: the frontier cost, as explore_lite's.
 //
 // With --out, DIR gets the SLAM map (map.yaml/.pgm, map.png), path.png (SLAM,
@@ -130,6 +131,7 @@ int main(int argc, char** argv) {
       else if (k == "--slam-config") o.slam = slam_plugins::SlamConfig::load(v);
       else if (k == "--time-limit") o.time_limit_s = wheelchair_hw::UsageError::positiveNumber(k, v);
       else if (k == "--plan-time") o.navigator.planner.time_limit_s = wheelchair_hw::UsageError::positiveNumber(k, v);
+      else if (k == "--replan-time") o.navigator.replan_time_limit_s = wheelchair_hw::UsageError::positiveNumber(k, v);
       else if (k == "--potential-scale") o.explorer.frontiers.potential_scale = wheelchair_hw::UsageError::nonNegativeNumber(k, v);
       else if (k == "--gain-scale") o.explorer.frontiers.gain_scale = wheelchair_hw::UsageError::nonNegativeNumber(k, v);
       else if (k == "--min-frontier-size") o.explorer.frontiers.min_frontier_size = wheelchair_hw::UsageError::nonNegativeNumber(k, v);

@@ -30,6 +30,9 @@ class Navigator {
     // led the chair into spots it could not leave more often than it helped.
     bool grid_fallback = false;
     double replan_interval_s = 5.0;
+    // OMPL's time limit for those periodic replans (s; 0: planner.time_limit_s).
+    // One that runs out of time keeps the current path.
+    double replan_time_limit_s = 0.0;
     // No periodic replans this near the goal: a new path there only moves
     // the last few centimetres about.
     double replan_min_distance_m = 1.0;
@@ -83,7 +86,9 @@ class Navigator {
   static const char* stateName(State s);
 
  private:
-  bool plan(const wheelchair_hw::Pose2D& pose, double now, const Costmap& costmap, std::string& reason);
+  // periodic: a replan while following (replanner_'s time limit).
+  bool plan(const wheelchair_hw::Pose2D& pose, double now, const Costmap& costmap, std::string& reason, bool periodic = false);
+  static OmplPlanner::Options replannerOptions(const Options& o);
   Output step(const wheelchair_hw::Pose2D& pose, double pose_stamp, const wheelchair_hw::VelocityCommand& velocity,
               double now, double dt, const Costmap& costmap);
   bool madeProgress(const wheelchair_hw::Pose2D& pose);
@@ -95,6 +100,7 @@ class Navigator {
   Options options_;
   PurePursuitController controller_;
   OmplPlanner ompl_;
+  OmplPlanner replanner_;  // ompl_ with replan_time_limit_s
   GridPlanner grid_;
   State state_ = State::kIdle;
   std::string reason_;

@@ -10,9 +10,14 @@ using wheelchair_hw::Pose2D;
 using wheelchair_hw::VelocityCommand;
 
 Navigator::Navigator(Options options)
-    : options_(options), controller_(options_.controller), ompl_(options_.planner), grid_(options_.grid) {
+    : options_(options),
+      controller_(options_.controller),
+      ompl_(options_.planner),
+      replanner_(replannerOptions(options_)),
+      grid_(options_.grid) {
   const Options& o = options_;
   if (!(o.replan_interval_s > 0.0)) throw std::invalid_argument("Navigator: replan_interval_s must be > 0");
+  if (!(o.replan_time_limit_s >= 0.0)) throw std::invalid_argument("Navigator: replan_time_limit_s must be >= 0");
   if (!(o.blocked_replan_s > 0.0)) throw std::invalid_argument("Navigator: blocked_replan_s must be > 0");
   if (!(o.progress_timeout_s > 0.0)) throw std::invalid_argument("Navigator: progress_timeout_s must be > 0");
   if (!(o.progress_distance_m > 0.0)) throw std::invalid_argument("Navigator: progress_distance_m must be > 0");
@@ -36,7 +41,13 @@ const char* Navigator::stateName(State s) {
   return "?";
 }
 
-bool Navigator::plan(const Pose2D& pose, double now, const Costmap& costmap, std::string& reason) {
+OmplPlanner::Options Navigator::replannerOptions(const Options& o) {
+  OmplPlanner::Options p = o.planner;
+  if (o.replan_time_limit_s > 0.0) p.time_limit_s = o.replan_time_limit_s;
+  return p;
+}
+
+bool Navigator::plan(const Pose2D& pose, double now, const Costmap& costmap, std::string& reason, bool periodic) {
   last_plan_ = now;
   if (options_.use_grid_planner) {
     const GridPlanner::Result r = grid_.plan(costmap, pose, goal_);
@@ -47,7 +58,7 @@ bool Navigator::plan(const Pose2D& pose, double now, const Costmap& costmap, std
     controller_.setPath(r.path);
     return true;
   }
-  const OmplPlanner::Result r = ompl_.plan(costmap, pose, goal_);
+  const OmplPlanner::Result r = (periodic ? replanner_ : ompl_).plan(costmap, pose, goal_);
   if (r.ok) {
     controller_.setPath(r.path);
     return true;
@@ -222,8 +233,13 @@ Navigator::Output Navigator::step(const Pose2D& pose, double pose_stamp, const V
   const double to_goal = std::hypot(goal_.x - pose.x, goal_.y - pose.y);
   if (now - last_plan_ >= options_.replan_interval_s && to_goal > options_.replan_min_distance_m &&
       !controller_.rotatingToGoal()) {
+    // A periodic replan that runs out of time keeps the current path (the
+    // controller still checks it against the costmap); one that finds the
+    // goal unreachable or in an obstacle starts a recovery.
     std::string why;
-    if (!plan(pose, now, costmap, why)) return startRecovery(pose, now, velocity, dt, costmap, why);
+    if (!plan(pose, now, costmap, why, true) && why.find("no path found within") == std::string::npos) {
+      return startRecovery(pose, now, velocity, dt, costmap, why);
+    }
   }
 
   PurePursuitController::Output c = controller_.compute(pose, velocity, dt, &costmap);
