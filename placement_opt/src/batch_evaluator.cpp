@@ -17,6 +17,8 @@ bool BatchEvaluator::known(const PlacementState& state) const {
 }
 
 std::vector<Score> BatchEvaluator::evaluate(const std::vector<PlacementState>& states) {
+  auto stopped = [this] { return stop_ && *stop_; };
+  if (stopped()) throw Stopped();
   // Which states this call serves: in order, up to the first new one that the budget cannot pay for.
   std::vector<std::string> keys;
   std::vector<std::size_t> to_compute;  // indices into states
@@ -40,7 +42,7 @@ std::vector<Score> BatchEvaluator::evaluate(const std::vector<PlacementState>& s
   std::vector<Score> computed(to_compute.size());
   std::atomic<std::size_t> next{0};
   auto work = [&] {
-    for (std::size_t k; (k = next.fetch_add(1)) < to_compute.size();) {
+    for (std::size_t k; !stopped() && (k = next.fetch_add(1)) < to_compute.size();) {
       Score s;
       try {
         s = objective_(states[to_compute[k]]);
@@ -60,8 +62,11 @@ std::vector<Score> BatchEvaluator::evaluate(const std::vector<PlacementState>& s
     for (int t = 0; t < threads; ++t) pool.emplace_back(work);
     for (std::thread& t : pool) t.join();
   }
-  for (std::size_t k = 0; k < to_compute.size(); ++k) cache_[keys[to_compute[k]]] = computed[k];
-  computed_ += to_compute.size();
+  // Every index taken was computed; a stop leaves the ones after them.
+  const std::size_t done = std::min(next.load(), to_compute.size());
+  for (std::size_t k = 0; k < done; ++k) cache_[keys[to_compute[k]]] = computed[k];
+  computed_ += done;
+  if (done < to_compute.size()) throw Stopped();
 
   std::vector<Score> out;
   out.reserve(served);
@@ -82,6 +87,7 @@ std::vector<Score> BatchEvaluator::evaluate(const std::vector<PlacementState>& s
     if (first_time) {
       requested_.insert(key);
       if (listener_) listener_(states[i], s, from_store);
+      if (stopped()) throw Stopped();
     }
     out.push_back(s);
   }

@@ -36,9 +36,6 @@ using wheelchair_hw::SensorMount;
 
 namespace {
 
-// Thrown from the evaluator's listener to leave an optimiser early.
-struct Stopped : std::exception {};
-
 double seconds(std::chrono::steady_clock::time_point since) {
   return std::chrono::duration<double>(std::chrono::steady_clock::now() - since).count();
 }
@@ -169,11 +166,14 @@ std::string OptimisationRun::storePath() const { return options_.out_dir + "/eva
 bool OptimisationRun::run(const ProgressListener& listener) {
   const auto t0 = std::chrono::steady_clock::now();
   results_.clear();
-  stop_ = false;
   const StateSpace& space = impl_->space;
   const SimSlamObjective& objective = impl_->objective;
   bool completed = true;
   for (std::size_t k = 0; k < impl_->optimisers.size(); ++k) {
+    if (stop_) {  // also when stop() came before run()
+      completed = false;
+      break;
+    }
     Optimiser& optimiser = *impl_->optimisers[k];
     OptimiserResult result;
     result.name = optimiser.name();
@@ -200,11 +200,11 @@ bool OptimisationRun::run(const ProgressListener& listener) {
         progress.best = state;
       }
       if (listener) listener(progress);
-      if (stop_) throw Stopped();
     });
+    evaluator.setStop(&stop_);
     try {
       optimiser.run(space, evaluator, result.seed, result.trace);
-    } catch (const Stopped&) {
+    } catch (const BatchEvaluator::Stopped&) {
       completed = false;
     }
     result.computed = evaluator.computed();

@@ -162,6 +162,16 @@ TEST(OptimisationRun, StoppedAndStartedAgainItLosesAndRepeatsNothing) {
   EXPECT_EQ(sequence(again), sequence(whole));
 }
 
+// As when the nodelet is unloaded before its thread has started the run.
+TEST(OptimisationRun, StoppedBeforeItStartsItEvaluatesNothing) {
+  OptimisationRun run(config(6), options("stopped_before"));
+  run.stop();
+  int scores = 0;
+  EXPECT_FALSE(run.run([&](const OptimisationRun::Progress&) { ++scores; }));
+  EXPECT_EQ(scores, 0);
+  EXPECT_TRUE(run.results().empty());
+}
+
 TEST(OptimisationRun, KilledWithSigkillItResumesWithNothingLostOrRepeated) {
   const int budget = 6;
   OptimisationRun whole(config(budget), options("kill_reference"));

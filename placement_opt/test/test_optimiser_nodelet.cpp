@@ -1,6 +1,7 @@
 // The gtest node of optimiser_nodelet.test: checks the Optimiser nodelet from
-// outside (its topics, its output folder, the manager's services), and reads
-// parameters with OptimiserParameters against the real parameter server.
+// outside (its topics, its output folder, the manager's services, unloading it
+// while it runs), and reads parameters with OptimiserParameters against the
+// real parameter server.
 //
 // Parameters (private): ~optimiser (the nodelet's name, /optimiser), ~manager
 // (/manager), ~config (the tiny optimisation it runs), ~out_dir (its output
@@ -30,7 +31,9 @@
 #include <vector>
 
 #include "optimiser_parameters.h"
+#include "placement_opt/evaluation_store.h"
 #include "placement_opt/optimise_config.h"
+#include "placement_opt/sim_slam_objective.h"
 #include "placement_opt/state_space.h"
 #include "wheelchair_hw/config_error.h"
 
@@ -260,6 +263,118 @@ TEST(OptimiserNodelet, MissingConfigFileIsReported) {
 
 TEST(OptimiserNodelet, MissingOutDirIsReported) {
   expectRejected("/optimiser_no_out_dir", {{"config", param("config", "")}}, "~out_dir");
+}
+
+// Loads an Optimiser named `name` on `config` into `out_dir`, `budget` evaluations.
+bool loadOptimiser(const std::string& name, const std::string& config, const std::string& out_dir, int budget) {
+  ros::param::set(name + "/config", config);
+  ros::param::set(name + "/out_dir", out_dir);
+  ros::param::set(name + "/budget", budget);
+  nodelet::NodeletLoad load;
+  load.request.name = name;
+  load.request.type = "placement_opt/Optimiser";
+  return ros::service::call(param("manager", "/manager") + "/load_nodelet", load) && load.response.success;
+}
+
+// Unloads `name`; returns the seconds the manager took (< 0: it failed).
+double unloadOptimiser(const std::string& name) {
+  const auto t0 = std::chrono::steady_clock::now();
+  nodelet::NodeletUnload unload;
+  unload.request.name = name;
+  const bool ok =
+      ros::service::call(param("manager", "/manager") + "/unload_nodelet", unload) && unload.response.success;
+  ros::param::del(name);
+  return ok ? std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count() : -1.0;
+}
+
+// A genetic algorithm of population 20 on the tiny config's room: each batch
+// (a generation) takes some twenty evaluations' time.
+const int kPopulation = 20;
+std::string geneticConfig(const std::string& file) {
+  std::ofstream(file) << "description: \"rostest: unloaded mid-run\"\n"
+                         "space: {sensors: 1, perimeter: true, orientation: true, fov: {fixed: 180},\n"
+                         "        range: {fixed: 20}}\n"
+                         "objective: {worlds: [small_room], circuits: [back_and_forth], metric: eq4_11,\n"
+                         "            repeats: 1, seed: 1}\n"
+                         "slam: {plugin: likelihood_field}\n"
+                         "optimiser: {name: genetic, population: "
+                      << kPopulation << ", seed: 1}\nbudget: 300\nthreshold: 13\n";
+  return file;
+}
+
+std::size_t storedEvaluations(const std::string& config, const std::string& out_dir) {
+  const SimSlamObjective objective(OptimiseConfig::load(config).objective);
+  return EvaluationStore(out_dir + "/evaluations.sqlite", objective.configJson()).size();
+}
+
+// Unloaded during its second generation, an Optimiser stops within about an
+// evaluation (not at the end of the batch, nor after writing the report),
+// leaves the manager answering and a store that another Optimiser on the same
+// folder resumes from.
+TEST(OptimiserNodelet, UnloadedMidRunItStopsWithinAnEvaluationAndResumes) {
+  const std::string out_dir = param("out_dir", "") + "_unloaded";
+  const std::string config = geneticConfig(out_dir + ".yaml");
+  const std::string name = "/optimiser_unloaded";
+  Recorder<std_msgs::String> progress(name + "/progress");
+  ASSERT_TRUE(loadOptimiser(name, config, out_dir, 0));
+  // The first generation's scores come together, once it is all computed.
+  ASSERT_TRUE(waitFor([&] { return !progress.all().empty(); }, 60.0)) << "no progress from " << name;
+  const double unload_s = unloadOptimiser(name);
+  ASSERT_GE(unload_s, 0.0) << "the manager did not unload " << name;
+  const YAML::Node first = YAML::Load(progress.all().front()->data);
+  const double evaluation_s = first["elapsed_s"].as<double>() / first["computed"].as<double>();
+  EXPECT_LT(unload_s, 0.5 + 8.0 * evaluation_s) << "one evaluation takes " << evaluation_s << " s";
+
+  EXPECT_FALSE(listed(name));
+  EXPECT_TRUE(listed(param("optimiser", "/optimiser"))) << "the manager does not answer";
+  const std::size_t kept = storedEvaluations(config, out_dir);
+  EXPECT_GE(kept, static_cast<std::size_t>(kPopulation));
+  EXPECT_LT(kept, 300u);
+
+  // Again on the same folder, as far as the first generation: all from the store.
+  const std::string again = "/optimiser_resumed";
+  Recorder<std_msgs::String> resumed(again + "/progress");
+  Recorder<std_msgs::Bool> done(again + "/done");
+  ASSERT_TRUE(loadOptimiser(again, config, out_dir, kPopulation));
+  auto finished = [&] {
+    for (const auto& m : done.all()) {
+      if (m->data) return true;
+    }
+    return false;
+  };
+  EXPECT_TRUE(waitFor(finished, 60.0)) << "no true on " << again << "/done";
+  ASSERT_FALSE(resumed.all().empty());
+  const YAML::Node last = YAML::Load(resumed.all().back()->data);
+  EXPECT_EQ(last["used"].as<int>(), kPopulation);
+  EXPECT_EQ(last["computed"].as<int>(), 0);
+  EXPECT_EQ(last["from_store"].as<int>(), kPopulation);
+  EXPECT_GE(unloadOptimiser(again), 0.0);
+  EXPECT_EQ(storedEvaluations(config, out_dir), kept);
+  if (!::testing::Test::HasFailure()) {
+    std::filesystem::remove_all(out_dir);
+    std::filesystem::remove(config);
+  }
+}
+
+// Unloaded as soon as it is loaded (its thread may not have started the
+// optimisation yet), it stops at once instead of running to the end.
+TEST(OptimiserNodelet, UnloadedRightAfterLoadingItStopsAtOnce) {
+  const std::string out_dir = param("out_dir", "") + "_at_once";
+  const std::string config = geneticConfig(out_dir + ".yaml");
+  for (int i = 0; i < 3; ++i) {
+    const std::string name = "/optimiser_at_once";
+    ASSERT_TRUE(loadOptimiser(name, config, out_dir, 0));
+    const double unload_s = unloadOptimiser(name);
+    ASSERT_GE(unload_s, 0.0) << "the manager did not unload " << name;
+    EXPECT_LT(unload_s, 2.0);
+    EXPECT_FALSE(listed(name));
+  }
+  EXPECT_TRUE(listed(param("optimiser", "/optimiser"))) << "the manager does not answer";
+  EXPECT_LT(storedEvaluations(config, out_dir), static_cast<std::size_t>(kPopulation));
+  if (!::testing::Test::HasFailure()) {
+    std::filesystem::remove_all(out_dir);
+    std::filesystem::remove(config);
+  }
 }
 
 // OptimiserParameters::read against the parameter server.

@@ -1,6 +1,8 @@
 #include <gtest/gtest.h>
 
+#include <atomic>
 #include <cmath>
+#include <set>
 
 #include "analytic_objective.h"
 #include "placement_opt/batch_evaluator.h"
@@ -41,6 +43,41 @@ TEST(BatchEvaluator, BudgetCountsDistinctNewStatesAndCutsBatches) {
   EXPECT_TRUE(e.exhausted());
   EXPECT_EQ(e.evaluate(batch[0]).value, scores[0].value);  // cached states still served
   EXPECT_TRUE(e.evaluate(std::vector<PlacementState>{batch[5]}).empty());
+}
+
+TEST(BatchEvaluator, StoppedItStartsNoFurtherEvaluationAndKeepsWhatItComputed) {
+  const StateSpace space = space1();
+  std::mt19937_64 rng(2);
+  std::vector<PlacementState> batch;
+  std::set<std::string> seen;
+  while (batch.size() < 6) {
+    const PlacementState s = space.random(rng);
+    if (seen.insert(s.key()).second) batch.push_back(s);
+  }
+  for (int workers : {1, 2}) {
+    SCOPED_TRACE(workers);
+    const std::string path = wheelchair_hw::testing::scratchDir() + "/stopped" + std::to_string(workers) + ".sqlite";
+    EvaluationStore store(path, "{\"objective\": \"stopped\"}");
+    std::atomic<bool> stop{false};
+    std::atomic<int> calls{0};
+    // The second evaluation asks for the stop (as the nodelet's unload would).
+    BatchEvaluator e(
+        [&](const PlacementState& s) {
+          if (++calls == 2) stop = true;
+          return analyticScore(s);
+        },
+        100, workers, &store);
+    e.setStop(&stop);
+    int listened = 0;
+    e.setListener([&](const PlacementState&, const Score&, bool) { ++listened; });
+    EXPECT_THROW(e.evaluate(batch), BatchEvaluator::Stopped);
+    EXPECT_GE(calls, 2);
+    EXPECT_LE(calls, workers + 1);  // those in hand finish, no new one starts
+    EXPECT_EQ(e.computed(), static_cast<std::size_t>(calls));
+    EXPECT_EQ(store.size(), static_cast<std::size_t>(calls));
+    EXPECT_EQ(listened, 0);  // an unfinished batch gives no scores
+    EXPECT_THROW(e.evaluate(batch[0]), BatchEvaluator::Stopped);
+  }
 }
 
 TEST(HillClimber, FindsTheKnownOptimum) {

@@ -1,5 +1,7 @@
 #pragma once
 
+#include <atomic>
+#include <exception>
 #include <functional>
 #include <mutex>
 #include <set>
@@ -24,6 +26,10 @@ class BatchEvaluator : public Evaluator {
   using Objective = std::function<Score(const PlacementState&)>;
   // Called after every score that costs budget (from the calling thread, in batch order).
   using Listener = std::function<void(const PlacementState&, const Score&, bool from_store)>;
+  // What evaluate() throws once the stop flag is set.
+  struct Stopped : std::exception {
+    const char* what() const noexcept override { return "stopped"; }
+  };
 
   BatchEvaluator(Objective objective, std::size_t budget, int workers, EvaluationStore* store = nullptr);
 
@@ -34,6 +40,10 @@ class BatchEvaluator : public Evaluator {
   bool known(const PlacementState& state) const override;
 
   void setListener(Listener listener) { listener_ = std::move(listener); }
+  // Once *stop is true (set from any thread), evaluate() starts no further
+  // evaluation and throws Stopped: the workers finish the ones they are on,
+  // which go to the store, and the rest of the batch is left.
+  void setStop(const std::atomic<bool>* stop) { stop_ = stop; }
   std::size_t computed() const { return computed_; }       // evaluated by this process
   std::size_t fromStore() const { return from_store_; }    // found in the store
 
@@ -43,6 +53,7 @@ class BatchEvaluator : public Evaluator {
   int workers_;
   EvaluationStore* store_;
   Listener listener_;
+  const std::atomic<bool>* stop_ = nullptr;
   std::set<std::string> requested_;
   std::unordered_map<std::string, Score> cache_;
   std::size_t computed_ = 0, from_store_ = 0;

@@ -69,7 +69,8 @@ class OptimisationRun {
   // after each new score. Returns false when stop() interrupted it (the store
   // keeps everything; run again to resume).
   bool run(const ProgressListener& listener);
-  // Asks run() to return early, from any thread (after the current batch).
+  // Asks run() to return early, from any thread: once the evaluations in hand
+  // are done, or at once when run() has not started yet. It stays stopped.
   void stop() { stop_ = true; }
   // Writes the output files above (also after an interrupted run).
   void finish();

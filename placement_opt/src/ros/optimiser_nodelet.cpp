@@ -20,6 +20,9 @@
 //                  optimiser has run and the report files are written
 // A bad parameter or configuration is logged (NODELET_ERROR, naming the
 // parameter or the file and key) and the nodelet does nothing more.
+// Unloaded (or its manager shut down) while running, it stops within the
+// evaluations in hand and writes no report: the store keeps every
+// evaluation, and starting again on the same ~out_dir resumes.
 #include <nodelet/nodelet.h>
 #include <pluginlib/class_list_macros.hpp>
 #include <ros/ros.h>
@@ -62,6 +65,7 @@ class OptimiserNodelet : public nodelet::Nodelet {
   double best_value_ = 0.0;
 };
 
+// Stops and joins the thread before the members it uses go.
 OptimiserNodelet::~OptimiserNodelet() {
   if (run_) run_->stop();
   if (thread_.joinable()) thread_.join();
@@ -103,11 +107,12 @@ void OptimiserNodelet::onInit() {
 void OptimiserNodelet::work() {
   try {
     const bool complete = run_->run([this](const OptimisationRun::Progress& p) { onProgress(p); });
-    run_->finish();
     if (!complete) {
+      // No report: it costs simulations that would hold up the unload.
       NODELET_INFO("Optimiser: stopped; %s keeps every evaluation (start again to resume)", run_->storePath().c_str());
       return;
     }
+    run_->finish();
     PlacementState state;
     Score score;
     if (run_->best(state, score)) {
