@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <atomic>
 #include <exception>
+#include <mutex>
 #include <thread>
 
 namespace placement_opt {
@@ -41,8 +42,13 @@ std::vector<Score> BatchEvaluator::evaluate(const std::vector<PlacementState>& s
   // The new states, over the workers; each result is stored as soon as it is known.
   std::vector<Score> computed(to_compute.size());
   std::atomic<std::size_t> next{0};
+  // A store that fails (a full disk, a broken file) stops every worker; the
+  // error is rethrown here, in the caller's thread, not left to kill a worker's.
+  std::atomic<bool> failed{false};
+  std::exception_ptr failure;
+  std::mutex failure_mutex;
   auto work = [&] {
-    for (std::size_t k; !stopped() && (k = next.fetch_add(1)) < to_compute.size();) {
+    for (std::size_t k; !stopped() && !failed && (k = next.fetch_add(1)) < to_compute.size();) {
       Score s;
       try {
         s = objective_(states[to_compute[k]]);
@@ -50,7 +56,14 @@ std::vector<Score> BatchEvaluator::evaluate(const std::vector<PlacementState>& s
         s = Score();
         s.reason = std::string("evaluation threw: ") + e.what();
       }
-      if (store_) store_->put(keys[to_compute[k]], s);
+      try {
+        if (store_) store_->put(keys[to_compute[k]], s);
+      } catch (...) {
+        std::lock_guard<std::mutex> lock(failure_mutex);
+        if (!failure) failure = std::current_exception();
+        failed = true;
+        return;
+      }
       computed[k] = s;
     }
   };
@@ -62,6 +75,7 @@ std::vector<Score> BatchEvaluator::evaluate(const std::vector<PlacementState>& s
     for (int t = 0; t < threads; ++t) pool.emplace_back(work);
     for (std::thread& t : pool) t.join();
   }
+  if (failure) std::rethrow_exception(failure);
   // Every index taken was computed; a stop leaves the ones after them.
   const std::size_t done = std::min(next.load(), to_compute.size());
   for (std::size_t k = 0; k < done; ++k) cache_[keys[to_compute[k]]] = computed[k];

@@ -3,6 +3,8 @@
 #include <atomic>
 #include <cmath>
 #include <set>
+#include <sqlite3.h>
+#include <stdexcept>
 
 #include "analytic_objective.h"
 #include "placement_opt/batch_evaluator.h"
@@ -78,6 +80,36 @@ TEST(BatchEvaluator, StoppedItStartsNoFurtherEvaluationAndKeepsWhatItComputed) {
     EXPECT_EQ(listened, 0);  // an unfinished batch gives no scores
     EXPECT_THROW(e.evaluate(batch[0]), BatchEvaluator::Stopped);
   }
+}
+
+TEST(BatchEvaluator, AStoreThatCannotWriteFailsInTheCallersThread) {
+  // Another connection holds the file's write lock past the store's busy
+  // timeout: put() throws in a worker; evaluate() rethrows it (a worker's
+  // exception must not terminate the process), and works again afterwards.
+  const StateSpace space = space1();
+  std::mt19937_64 rng(3);
+  std::vector<PlacementState> batch;
+  std::set<std::string> seen;
+  while (batch.size() < 4) {
+    const PlacementState s = space.random(rng);
+    if (seen.insert(s.key()).second) batch.push_back(s);
+  }
+  const std::string path = wheelchair_hw::testing::scratchDir() + "/locked.sqlite";
+  EvaluationStore store(path, "{\"objective\": \"locked\"}");
+  sqlite3* other = nullptr;
+  ASSERT_EQ(sqlite3_open(path.c_str(), &other), SQLITE_OK);
+  ASSERT_EQ(sqlite3_exec(other, "BEGIN EXCLUSIVE", nullptr, nullptr, nullptr), SQLITE_OK);
+  BatchEvaluator e(analyticScore, 100, 2, &store);
+  try {
+    e.evaluate(batch);
+    ADD_FAILURE() << "evaluate() did not throw";
+  } catch (const std::runtime_error& err) {
+    EXPECT_NE(std::string(err.what()).find(path), std::string::npos) << err.what();
+  }
+  ASSERT_EQ(sqlite3_exec(other, "ROLLBACK", nullptr, nullptr, nullptr), SQLITE_OK);
+  sqlite3_close(other);
+  EXPECT_EQ(e.evaluate(batch).size(), batch.size());
+  EXPECT_EQ(store.size(), batch.size());
 }
 
 TEST(HillClimber, FindsTheKnownOptimum) {
