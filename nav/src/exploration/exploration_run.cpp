@@ -178,10 +178,9 @@ ExplorationRun::Result ExplorationRun::run() const {
                       has_goal ? "planned" : why.c_str());
         o.log(t, text);
       }
-      if (!has_goal) {
-        ++r.goals_aborted;
-        has_goal = true;  // the explorer sees the abort next step and blacklists it
-      }
+      // A rejected goal: the explorer sees the abort next step and blacklists
+      // it, and it is counted as aborted then.
+      if (!has_goal) has_goal = true;
     }
     const Navigator::Output nav = navigator.update(pose, t, sim.odometryVelocity(), t, o.control_period_s, *costmap);
     command = nav.command;

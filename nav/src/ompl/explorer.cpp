@@ -137,6 +137,7 @@ Explorer::Decision Explorer::update(const wheelchair_hw::OccupancyGrid& map, con
       }
     }
   }
+  d.reason = last_drop_;
   for (const FrontierSearch::Frontier& f : frontiers) {
     if (has_goal_ && current_seen && (isCurrent(f) || f.cost > current_cost - options_.switch_margin)) return d;
     Pose2D goal;
