@@ -47,15 +47,22 @@ TEST(BatchEvaluator, BudgetCountsDistinctNewStatesAndCutsBatches) {
   EXPECT_TRUE(e.evaluate(std::vector<PlacementState>{batch[5]}).empty());
 }
 
-TEST(BatchEvaluator, StoppedItStartsNoFurtherEvaluationAndKeepsWhatItComputed) {
-  const StateSpace space = space1();
-  std::mt19937_64 rng(2);
-  std::vector<PlacementState> batch;
+namespace {
+// n different random states of the space.
+std::vector<PlacementState> distinctStates(const StateSpace& space, std::size_t n, uint64_t seed) {
+  std::mt19937_64 rng(seed);
+  std::vector<PlacementState> out;
   std::set<std::string> seen;
-  while (batch.size() < 6) {
+  while (out.size() < n) {
     const PlacementState s = space.random(rng);
-    if (seen.insert(s.key()).second) batch.push_back(s);
+    if (seen.insert(s.key()).second) out.push_back(s);
   }
+  return out;
+}
+}  // namespace
+
+TEST(BatchEvaluator, StoppedItStartsNoFurtherEvaluationAndKeepsWhatItComputed) {
+  const std::vector<PlacementState> batch = distinctStates(space1(), 6, 2);
   for (int workers : {1, 2}) {
     SCOPED_TRACE(workers);
     const std::string path = wheelchair_hw::testing::scratchDir() + "/stopped" + std::to_string(workers) + ".sqlite";
@@ -86,14 +93,7 @@ TEST(BatchEvaluator, AStoreThatCannotWriteFailsInTheCallersThread) {
   // Another connection holds the file's write lock past the store's busy
   // timeout: put() throws in a worker; evaluate() rethrows it (a worker's
   // exception must not terminate the process), and works again afterwards.
-  const StateSpace space = space1();
-  std::mt19937_64 rng(3);
-  std::vector<PlacementState> batch;
-  std::set<std::string> seen;
-  while (batch.size() < 4) {
-    const PlacementState s = space.random(rng);
-    if (seen.insert(s.key()).second) batch.push_back(s);
-  }
+  const std::vector<PlacementState> batch = distinctStates(space1(), 4, 3);
   const std::string path = wheelchair_hw::testing::scratchDir() + "/locked.sqlite";
   EvaluationStore store(path, "{\"objective\": \"locked\"}");
   sqlite3* other = nullptr;
