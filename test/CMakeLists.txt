@@ -9,7 +9,8 @@ catkin_install_python(PROGRAMS scripts/graph_check scripts/rviz_check scripts/on
 if(CATKIN_ENABLE_TESTING)
   find_package(rostest REQUIRED)
   add_rostest(test/graph_in_sim.test)
-  add_rostest(test/explore_in_sim.test)
+  # wheelchair_nav's gtest node checks it.
+  add_rostest(test/explore_in_sim.test DEPENDENCIES test_explore_small_room)
   add_rostest(test/rviz_xvfb.test)
   add_rostest(test/onboard_on_emulators.test)
   # placement_opt's gtest node checks it (built by `make tests`, or here by run_tests).
