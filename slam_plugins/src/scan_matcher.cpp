@@ -74,8 +74,9 @@ void sumPoints(const DistanceField& field, const std::vector<Point2D>& points, c
 // The same sums for the Cauchy loss, the hot loop of every matcher: the
 // weight with one division, Σ log(1 + r²/k²) as the log of a product (one
 // log per many points), and pairs of independent sums in one SSE2 register.
-// Every lane does the scalar loop's operations in the scalar order, so the
-// sums are the same to the last bit as sumPoints' would be.
+// Every lane does the scalar Cauchy formula's operations (w = k²/(k² + r²)
+// through DistanceField::interpolate's arithmetic) in the scalar order, so
+// the sums equal that formula's to the last bit (test_map_core checks it).
 void sumPointsCauchy(const DistanceField& field, const std::vector<Point2D>& points, const Pose2D& pose,
                      double scale, double inlier, PointSums& out) {
   typedef double V2 __attribute__((vector_size(16)));
@@ -83,7 +84,7 @@ void sumPointsCauchy(const DistanceField& field, const std::vector<Point2D>& poi
   const double c = std::cos(pose.theta), s = std::sin(pose.theta);
   const double k2 = scale * scale, inv_k2 = 1.0 / k2;
   const double inv = field.inverseResolution();
-  const double max_distance = static_cast<float>(field.maxDistance());
+  const double max_distance = field.maxDistance();  // what interpolate() returns off the map
   const V2 rot_x = {c, s}, rot_y = {-s, c}, origin = {pose.x, pose.y};
   const V2 vinv = {inv, inv}, half = {0.5, 0.5}, one = {1.0, 1.0};
   V2 h00_h01 = {0, 0}, h02_h12 = {0, 0}, h11_h22 = {0, 0}, g0_g1 = {0, 0}, g2_wsq = {0, 0};
