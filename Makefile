@@ -17,7 +17,7 @@ APT_PACKAGES := \
   build-essential cmake pkg-config git \
   catkin python3-catkin-pkg python3-empy python3-rospkg python3-nose python3-pytest \
   python3-yaml python3-numpy python3-matplotlib python3-venv \
-  ros-base-dev libroscpp-dev rosbash python3-roslaunch python3-rostest python3-rosunit \
+  ros-base-dev libroscpp-dev rosbash python3-rospy python3-roslaunch python3-rostest python3-rosunit \
   python3-rosbag python3-rosmsg python3-rosgraph python3-tf2-ros tf2-tools \
   python3-sensor-msgs python3-nav-msgs python3-geometry-msgs python3-rosgraph-msgs \
   libnodelet-dev libnodeletlib-dev libnodeletlib-tools pluginlib-dev \
