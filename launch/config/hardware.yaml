@@ -20,5 +20,6 @@ base:
   transport: slcan
   device: /dev/wheelchair_can
   bitrate: 500000
+  adapter_timestamps: true   # Z1: frames stamped by the adapter, not at read time
   ticks_per_rev: 4096
   watchdog_timeout: 0.25

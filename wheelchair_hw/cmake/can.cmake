@@ -1,6 +1,7 @@
 # CAN drive base (issue #5): SocketCAN and SLCAN transports, the YAML signal
 # map, diff-drive odometry, the motor commander and the BaseDriver. ROS-free.
 add_library(wheelchair_can
+  src/can/adapter_clock.cpp
   src/can/can_error_state.cpp
   src/can/can_socket_transport.cpp
   src/can/slcan_parser.cpp
@@ -24,6 +25,7 @@ if(CATKIN_ENABLE_TESTING)
   catkin_add_gtest(test_can
     test/test_can_socket_transport.cpp
     test/test_can_slcan.cpp
+    test/test_can_adapter_clock.cpp
     test/test_can_signal_map.cpp
     test/test_can_odometry.cpp
     test/test_can_motor_commander.cpp

@@ -30,6 +30,8 @@ extern "C" int LLVMFuzzerTestOneInput(const uint8_t* data, size_t size) {
     if (a[i].type != b[i].type) std::abort();
     if (a[i].type != SlcanParser::Event::Type::kFrame) continue;
     if (a[i].frame != b[i].frame) std::abort();
+    if (a[i].timestamp_ms != b[i].timestamp_ms) std::abort();
+    if (a[i].timestamp_ms < -1 || a[i].timestamp_ms > 0xFFFF) std::abort();
     const CanFrame& f = a[i].frame;
     if (f.dlc > 8) std::abort();
     const std::string text = SlcanEncoder::frame(f);

@@ -298,3 +298,43 @@ TEST(CanBaseDriver, OpenFailsWithReason) {
   EXPECT_NE(bad.lastError().find("left_encoder_ticks"), std::string::npos) << bad.lastError();
   ::close(sv[1]);
 }
+
+TEST(CanBaseDriver, FramesThatQueuedUpStillGiveTheWheelSpeed) {
+  const SignalMap map = SignalMap::load(CAN_SIGNALS_YAML);
+  int sv[2];
+  ASSERT_EQ(socketpair(AF_UNIX, SOCK_SEQPACKET, 0, sv), 0);
+  CanBaseDriver driver(std::make_unique<SocketCanTransport>(sv[0], SocketCanTransport::Options()), map);
+  ASSERT_TRUE(driver.open()) << driver.lastError();
+  // Both wheels at 1 rad/s, a frame pair every 10 ms for 0.3 s, while the
+  // reader is busy elsewhere: all of it waits in the socket.
+  const double ticks_per_s = kTicksPerRev / (2 * M_PI);
+  const double start = now();
+  for (int i = 0; i < 30; ++i) {
+    const double t = now() - start;
+    const double ticks = std::round(t * ticks_per_s);
+    for (const CanFrame& f : map.encode({{"left_encoder_ticks", ticks}, {"left_wheel_velocity", 1.0},
+                                         {"right_encoder_ticks", ticks}, {"right_wheel_velocity", 1.0}})) {
+      uint8_t record[16];
+      SocketCanTransport::toRecord(f, record);
+      ASSERT_EQ(::write(sv[1], record, sizeof(record)), 16);
+    }
+    std::this_thread::sleep_for(std::chrono::milliseconds(10));
+  }
+  DiffDriveOdometry::Options oo;
+  oo.ticks_per_revolution = kTicksPerRev;
+  oo.velocity_smoothing = 0.0;
+  DiffDriveOdometry odo(oo);
+  const double want = 0.5 * oo.wheel_diameter;  // m/s at 1 rad/s
+  WheelState s;
+  int states = 0;
+  double worst = 0.0;
+  while (driver.read(s, 0.05)) {
+    ASSERT_TRUE(odo.update(s));
+    if (++states > 1) worst = std::max(worst, std::abs(odo.linearVelocity() - want));
+  }
+  EXPECT_EQ(states, 30);
+  // Read-time stamps would put the 30 states microseconds apart: speeds of
+  // hundreds of m/s. Arrival stamps leave only the sleep's jitter.
+  EXPECT_LT(worst, 0.3 * want);
+  ::close(sv[1]);
+}

@@ -18,6 +18,7 @@ using wheelchair_hw::CanFrame;
 using wheelchair_hw::SlcanEncoder;
 using wheelchair_hw::SlcanParser;
 using wheelchair_hw::SlcanTransport;
+using wheelchair_hw::steadySeconds;
 using Type = SlcanParser::Event::Type;
 
 namespace {
@@ -193,7 +194,7 @@ TEST(SlcanParser, RejectsMalformedFrames) {
 TEST(SlcanTransport, OpenSequenceSendAndReceiveOnPty) {
   PtyAdapter adapter([](const std::string& line) -> std::string {
     if (line.empty()) return "\r";
-    if (line == "C" || line == "S6" || line == "O") return "\r";
+    if (line == "C" || line == "S6" || line == "Z1" || line == "O") return "\r";
     if (line[0] == 't') return "z\r";
     return "\a";
   });
@@ -212,9 +213,9 @@ TEST(SlcanTransport, OpenSequenceSendAndReceiveOnPty) {
   EXPECT_FALSE(can.receive(f, 0.05));
   const auto lines = adapter.lines();
   ASSERT_GE(lines.size(), 7u);
-  // Three empty lines flush the adapter, then close, bitrate, open, frame.
-  const std::vector<std::string> tail(lines.end() - 4, lines.end());
-  EXPECT_EQ(tail, (std::vector<std::string>{"C", "S6", "O", "t2014E8030000"}));
+  // Three empty lines flush the adapter, then close, bitrate, stamps on, open, frame.
+  const std::vector<std::string> tail(lines.end() - 5, lines.end());
+  EXPECT_EQ(tail, (std::vector<std::string>{"C", "S6", "Z1", "O", "t2014E8030000"}));
   EXPECT_EQ(can.parserStats().frames, 2u);
   can.close();
   EXPECT_FALSE(can.isOpen());
@@ -263,4 +264,42 @@ TEST(SlcanTransport, MissingDeviceFailsClearly) {
   } catch (const std::runtime_error& e) {
     EXPECT_NE(std::string(e.what()).find("/nonexistent/ttyACM9"), std::string::npos) << e.what();
   }
+}
+
+TEST(SlcanTransport, FramesCarryTheAdaptersStamps) {
+  PtyAdapter adapter([](const std::string& line) -> std::string { return line.empty() || line[0] != 't' ? "\r" : "z\r"; });
+  SlcanTransport can(adapter.takeSlave(), SlcanTransport::Options());
+  can.open();
+  // Three frames sent 10 ms and then 260 ms apart by the adapter's clock
+  // (0xEA56 = 59990 ms: the counter wraps between the first two); the last
+  // two are read together, 0.3 s after the first.
+  adapter.write("t18110AEA56\r");
+  CanFrame a, b, c;
+  ASSERT_TRUE(can.receive(a, 1.0));
+  ::usleep(300000);
+  adapter.write("t1811100000\rt1811120104\r");
+  ASSERT_TRUE(can.receive(b, 1.0));
+  ASSERT_TRUE(can.receive(c, 1.0));
+  EXPECT_EQ(c.data[0], 0x12);
+  // To within the drift allowance of the clock mapping (2e-4 s/s over the gap).
+  EXPECT_NEAR(b.stamp - a.stamp, 0.010, 1e-4);
+  EXPECT_NEAR(c.stamp - b.stamp, 0.260, 1e-9);
+  EXPECT_LE(c.stamp, steadySeconds());
+}
+
+TEST(SlcanTransport, AnAdapterWithoutStampsGivesReadTimes) {
+  PtyAdapter adapter([](const std::string& line) -> std::string {
+    if (line == "Z1") return "\a";  // no timestamp option
+    return line.empty() || line[0] != 't' ? "\r" : "z\r";
+  });
+  SlcanTransport can(adapter.takeSlave(), SlcanTransport::Options());
+  can.open();
+  EXPECT_TRUE(can.isOpen());
+  const double before = steadySeconds();
+  adapter.write("t18110A\r");
+  CanFrame f;
+  ASSERT_TRUE(can.receive(f, 1.0));
+  EXPECT_GE(f.stamp, before);
+  EXPECT_LE(f.stamp, steadySeconds());
+  EXPECT_EQ(can.errorState().tx_errors, 0u);
 }

@@ -212,3 +212,27 @@ TEST(CanSocketTransport, PeerHangupEndsReceive) {
   CanFrame f;
   EXPECT_FALSE(p.can->receive(f, 0.5));
 }
+
+TEST(CanSocketTransport, QueuedFramesKeepTheirArrivalTimes) {
+  int sv[2];
+  ASSERT_EQ(socketpair(AF_UNIX, SOCK_SEQPACKET, 0, sv), 0);
+  SocketCanTransport can(sv[0], SocketCanTransport::Options());  // steady clock
+  can.open();
+  struct can_frame cf;
+  std::memset(&cf, 0, sizeof(cf));
+  cf.can_id = 0x181;
+  cf.can_dlc = 1;
+  const double first_sent = wheelchair_hw::steadySeconds();
+  ASSERT_EQ(::write(sv[1], &cf, sizeof(cf)), 16);
+  ::usleep(150000);
+  const double second_sent = wheelchair_hw::steadySeconds();
+  ASSERT_EQ(::write(sv[1], &cf, sizeof(cf)), 16);
+  ::usleep(150000);  // the reader was busy: both frames wait in the socket
+  CanFrame a, b;
+  ASSERT_TRUE(can.receive(a, 1.0));
+  ASSERT_TRUE(can.receive(b, 1.0));
+  EXPECT_NEAR(a.stamp, first_sent, 0.01);
+  EXPECT_NEAR(b.stamp, second_sent, 0.01);
+  EXPECT_NEAR(b.stamp - a.stamp, 0.15, 0.01);
+  ::close(sv[1]);
+}

@@ -14,7 +14,8 @@ namespace wheelchair_hw {
 // The drive base on a CAN bus: encoder frames in, wheel velocity command
 // frame(s) out, the frame layout from a SignalMap. Encoder counters are
 // unwrapped at their signal's width, so left_ticks/right_ticks run on as
-// 64-bit counts.
+// 64-bit counts. A state is stamped with the arrival of its newest frame, so
+// a burst of frames that queued up still gives the right wheel speeds.
 class CanBaseDriver : public BaseDriver {
  public:
   struct Options {
@@ -24,7 +25,9 @@ class CanBaseDriver : public BaseDriver {
     std::string right_velocity = "right_wheel_velocity";  // optional
     std::string left_command = "left_wheel_velocity_command";
     std::string right_command = "right_wheel_velocity_command";
-    CanClock clock;  // stamps; default steady clock
+    // Stamps of frames the transport left unstamped; give the transport the
+    // same clock. Default steady clock.
+    CanClock clock;
   };
 
   CanBaseDriver(std::unique_ptr<CanTransport> transport, SignalMap map);
@@ -67,6 +70,7 @@ class CanBaseDriver : public BaseDriver {
   const CanSignal* right_command_ = nullptr;
   std::string error_;
   uint64_t ignored_ = 0;
+  double frame_stamp_ = 0.0;  // newest arrival stamp taken since the last read()
 };
 
 }  // namespace wheelchair_hw

@@ -13,6 +13,10 @@ struct CanFrame {
   bool error = false;      // SocketCAN error frame (id holds the error class)
   uint8_t dlc = 0;         // data length 0..8
   std::array<uint8_t, 8> data{};
+  // Received frames: arrival time (s) on the receiving transport's clock, the
+  // kernel's or the adapter's stamp where there is one; 0 when unknown. Not
+  // part of the frame's identity (operator== ignores it).
+  double stamp = 0.0;
 
   static constexpr uint32_t kMaxStandardId = 0x7FF;
   static constexpr uint32_t kMaxExtendedId = 0x1FFFFFFF;

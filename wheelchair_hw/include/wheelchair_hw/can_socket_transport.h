@@ -10,7 +10,9 @@ namespace wheelchair_hw {
 
 // Linux SocketCAN raw socket (PF_CAN, SOCK_RAW, CAN_RAW) with error frames
 // enabled, or an injected file descriptor carrying 16-byte struct can_frame
-// records (a socketpair in tests: no vcan needed).
+// records (a socketpair in tests: no vcan needed). Received frames carry the
+// kernel's arrival stamp (SO_TIMESTAMP) moved onto `clock`, so frames that
+// queued while the reader was busy keep the times they came in.
 //
 // Bus-off: the state is reported, sending is refused for recovery_interval_s,
 // then the transport resumes (a CAN_ERR_RESTARTED frame resumes at once). On a

@@ -21,6 +21,7 @@ class SlcanParser {
     enum class Type { kFrame, kAck, kNack, kTransmitAck, kStatus, kInfo };
     Type type = Type::kAck;
     CanFrame frame;    // kFrame
+    int timestamp_ms = -1;  // kFrame: the adapter's stamp (option Z1), or -1
     uint8_t status = 0;  // kStatus: the F flags byte
     std::string text;  // kInfo: the whole line (V..., v..., N...)
   };
@@ -40,8 +41,9 @@ class SlcanParser {
   void reset();
   const Stats& stats() const { return stats_; }
 
-  // Parses one frame line without its terminator ("t1232AABB"); false if invalid.
-  static bool parseFrame(const char* line, std::size_t size, CanFrame& frame);
+  // Parses one frame line without its terminator ("t1232AABB"); false if
+  // invalid. A trailing 4-digit stamp goes to *timestamp_ms (else -1).
+  static bool parseFrame(const char* line, std::size_t size, CanFrame& frame, int* timestamp_ms = nullptr);
 
  private:
   void finishLine(std::vector<Event>& out);

@@ -4,6 +4,7 @@
 #include <mutex>
 #include <string>
 
+#include "wheelchair_hw/adapter_clock.h"
 #include "wheelchair_hw/can_clock.h"
 #include "wheelchair_hw/can_transport.h"
 #include "wheelchair_hw/slcan_parser.h"
@@ -14,6 +15,9 @@ namespace wheelchair_hw {
 // a serial device opened raw (termios), or an injected fd (a pty in tests).
 // open() sends C\r, S<n>\r, O\r and waits for each ACK; send() writes the
 // frame command without waiting (ACKs and NACKs are counted as they arrive).
+// Received frames are stamped with the adapter's millisecond stamps (Z1, sent
+// before O) mapped onto the host clock; an adapter without them gives the time
+// the bytes were read.
 class SlcanTransport : public CanTransport {
  public:
   struct Options {
@@ -21,6 +25,8 @@ class SlcanTransport : public CanTransport {
     int baud = 115200;            // serial speed (USB-CDC adapters ignore it)
     int bitrate = 500000;         // CAN bitrate
     double command_timeout_s = 0.5;
+    bool timestamps = true;       // ask for the adapter's stamps (Z1)
+    CanClock clock;               // frame stamps; default steady clock
   };
 
   explicit SlcanTransport(Options options);
@@ -44,6 +50,7 @@ class SlcanTransport : public CanTransport {
   // Sends a command and waits for its ACK; throws on NACK or timeout.
   void command(const std::string& text, bool required);
   bool writeAll(const std::string& text);
+  double now() const;
 
   Options options_;
   bool injected_ = false;
@@ -51,6 +58,7 @@ class SlcanTransport : public CanTransport {
   bool open_ = false;
   mutable std::mutex mutex_;
   SlcanParser parser_;
+  AdapterClock adapter_clock_;
   std::deque<CanFrame> frames_;
   uint64_t acks_seen_ = 0;
   uint64_t nacks_seen_ = 0;

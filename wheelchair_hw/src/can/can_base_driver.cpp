@@ -20,6 +20,7 @@ bool CanBaseDriver::open() {
   error_.clear();
   left_ = Wheel();
   right_ = Wheel();
+  frame_stamp_ = 0.0;
   left_.ticks = map_.find(options_.left_ticks);
   right_.ticks = map_.find(options_.right_ticks);
   left_.velocity = map_.find(options_.left_velocity);
@@ -84,6 +85,7 @@ bool CanBaseDriver::handle(const CanFrame& f) {
   const bool l = take(left_, f);
   const bool r = take(right_, f);
   if (!l && !r) ++ignored_;
+  if ((l || r) && f.stamp > 0) frame_stamp_ = std::max(frame_stamp_, f.stamp);
   return left_.fresh && right_.fresh;
 }
 
@@ -99,7 +101,9 @@ bool CanBaseDriver::read(WheelState& state, double timeout_s) {
   }
   if (!left_.fresh && !right_.fresh) return false;
   state = WheelState();
-  state.stamp = now();
+  // The arrival of the newest frame in it; the read time when unstamped.
+  state.stamp = frame_stamp_ > 0 ? frame_stamp_ : now();
+  frame_stamp_ = 0.0;
   state.has_ticks = left_.ticks && right_.ticks && left_.seen && right_.seen;
   state.left_ticks = left_.ticks_total;
   state.right_ticks = right_.ticks_total;

@@ -7,6 +7,9 @@
 #include <net/if.h>
 #include <poll.h>
 #include <sys/socket.h>
+#include <sys/time.h>
+#include <sys/uio.h>
+#include <time.h>
 #include <unistd.h>
 
 #include <algorithm>
@@ -16,6 +19,42 @@
 #include <stdexcept>
 
 namespace wheelchair_hw {
+namespace {
+
+// Frames older than this by the kernel's stamp are taken as clock trouble.
+constexpr double kMaxFrameAgeS = 10.0;
+
+// One record from fd (recvmsg on a socket, read otherwise), with the kernel's
+// SO_TIMESTAMP arrival time in `stamp` when there is one.
+ssize_t receiveRecord(int fd, uint8_t* record, std::size_t size, double& stamp) {
+  iovec iov{record, size};
+  alignas(cmsghdr) char control[CMSG_SPACE(sizeof(timeval))];
+  msghdr msg{};
+  msg.msg_iov = &iov;
+  msg.msg_iovlen = 1;
+  msg.msg_control = control;
+  msg.msg_controllen = sizeof(control);
+  ssize_t n = ::recvmsg(fd, &msg, MSG_DONTWAIT);
+  if (n < 0 && errno == ENOTSOCK) return ::read(fd, record, size);
+  if (n < 0) return n;
+  for (cmsghdr* c = CMSG_FIRSTHDR(&msg); c; c = CMSG_NXTHDR(&msg, c)) {
+    if (c->cmsg_level == SOL_SOCKET && c->cmsg_type == SCM_TIMESTAMP && c->cmsg_len >= CMSG_LEN(sizeof(timeval))) {
+      timeval tv{};
+      std::memcpy(&tv, CMSG_DATA(c), sizeof(tv));
+      stamp = static_cast<double>(tv.tv_sec) + 1e-6 * static_cast<double>(tv.tv_usec);
+    }
+  }
+  return n;
+}
+
+// Asks for kernel arrival stamps; false when the descriptor has none (a pipe).
+bool enableTimestamps(int fd) {
+  const int on = 1;
+  return setsockopt(fd, SOL_SOCKET, SO_TIMESTAMP, &on, sizeof(on)) == 0;
+}
+
+}  // namespace
+
 
 static_assert(sizeof(struct can_frame) == 16, "struct can_frame must be 16 bytes");
 
@@ -54,6 +93,7 @@ int SocketCanTransport::openSocket() const {
     ::close(fd);
     throw std::runtime_error(where + "setsockopt(CAN_RAW_ERR_FILTER) failed: " + std::strerror(err));
   }
+  enableTimestamps(fd);
   sockaddr_can addr{};
   addr.can_family = AF_CAN;
   addr.can_ifindex = static_cast<int>(index);
@@ -69,6 +109,7 @@ void SocketCanTransport::open() {
   std::lock_guard<std::mutex> lock(mutex_);
   if (injected_) {
     if (fd_ < 0) throw std::runtime_error("SocketCAN: injected file descriptor already closed");
+    enableTimestamps(fd_);
   } else if (fd_ < 0) {
     fd_ = openSocket();
   }
@@ -185,8 +226,8 @@ bool SocketCanTransport::receive(CanFrame& frame, double timeout_s) {
     if (r <= 0) return false;
     if (p.revents & (POLLERR | POLLNVAL)) return false;
     uint8_t record[32];
-    ssize_t n = ::recv(fd, record, sizeof(record), MSG_DONTWAIT);
-    if (n < 0 && errno == ENOTSOCK) n = ::read(fd, record, sizeof(record));
+    double kernel_stamp = 0.0;  // CLOCK_REALTIME of arrival, when the kernel gives it
+    ssize_t n = receiveRecord(fd, record, sizeof(record), kernel_stamp);
     if (n < 0) {
       if (errno == EAGAIN || errno == EWOULDBLOCK || errno == EINTR) continue;
       return false;
@@ -201,7 +242,15 @@ bool SocketCanTransport::receive(CanFrame& frame, double timeout_s) {
       state_.last_error = "malformed record of " + std::to_string(n) + " bytes (expected 16)";
       continue;
     }
-    const CanFrame f = fromRecord(record);
+    CanFrame f = fromRecord(record);
+    f.stamp = now();
+    if (kernel_stamp > 0) {
+      // The frame's age by the kernel's stamp, moved onto our clock.
+      timespec real{};
+      clock_gettime(CLOCK_REALTIME, &real);
+      const double age = static_cast<double>(real.tv_sec) + 1e-9 * static_cast<double>(real.tv_nsec) - kernel_stamp;
+      f.stamp -= std::min(std::max(age, 0.0), kMaxFrameAgeS);
+    }
     if (f.error) {
       state_.apply(f, now());
       if (!options_.deliver_error_frames) continue;

@@ -27,7 +27,7 @@ bool isFrameStart(char c) { return c == 't' || c == 'T' || c == 'r' || c == 'R';
 
 }  // namespace
 
-bool SlcanParser::parseFrame(const char* line, std::size_t size, CanFrame& frame) {
+bool SlcanParser::parseFrame(const char* line, std::size_t size, CanFrame& frame, int* timestamp_ms) {
   if (size < 1 || !isFrameStart(line[0])) return false;
   CanFrame f;
   f.extended = line[0] == 'T' || line[0] == 'R';
@@ -51,14 +51,17 @@ bool SlcanParser::parseFrame(const char* line, std::size_t size, CanFrame& frame
       pos += 2;
     }
   }
-  // Optional 4-digit timestamp (adapter option Z1); ignored.
+  // Optional 4-digit timestamp (adapter option Z1): milliseconds, 0..59999.
+  int stamp_ms = -1;
   if (size == pos + 4) {
     uint32_t stamp = 0;
     if (!parseHex(line + pos, 4, stamp)) return false;
+    stamp_ms = static_cast<int>(stamp);
   } else if (size != pos) {
     return false;
   }
   frame = f;
+  if (timestamp_ms) *timestamp_ms = stamp_ms;
   return true;
 }
 
@@ -66,7 +69,7 @@ bool SlcanParser::parseLine(const char* line, std::size_t size, Event& event) co
   const char c = line[0];
   if (isFrameStart(c)) {
     event.type = Event::Type::kFrame;
-    return parseFrame(line, size, event.frame);
+    return parseFrame(line, size, event.frame, &event.timestamp_ms);
   }
   if ((c == 'z' || c == 'Z') && size == 1) {
     event.type = Event::Type::kTransmitAck;
@@ -116,7 +119,7 @@ void SlcanParser::finishLine(std::vector<Event>& out) {
     if (!isFrameStart(line_[i])) continue;
     Event f;
     f.type = Event::Type::kFrame;
-    if (parseFrame(line_.data() + i, line_.size() - i, f.frame)) {
+    if (parseFrame(line_.data() + i, line_.size() - i, f.frame, &f.timestamp_ms)) {
       ++stats_.frames;
       out.push_back(f);
       break;

@@ -72,6 +72,8 @@ SlcanTransport::~SlcanTransport() {
   }
 }
 
+double SlcanTransport::now() const { return options_.clock ? options_.clock() : steadySeconds(); }
+
 bool SlcanTransport::writeAll(const std::string& text) {
   std::size_t done = 0;
   const double deadline = steadySeconds() + options_.command_timeout_s;
@@ -108,6 +110,7 @@ bool SlcanTransport::pump(double timeout_s) {
   uint8_t buf[512];
   const ssize_t n = ::read(fd_, buf, sizeof(buf));
   if (n <= 0) return false;
+  const double read_at = now();
   std::vector<SlcanParser::Event> events;
   std::lock_guard<std::mutex> lock(mutex_);
   const uint64_t errors_before = parser_.stats().errors;
@@ -121,6 +124,9 @@ bool SlcanTransport::pump(double timeout_s) {
           ++state_.rx_overflows;
         }
         frames_.push_back(e.frame);
+        frames_.back().stamp = e.timestamp_ms >= 0
+                                   ? adapter_clock_.toHost(static_cast<uint32_t>(e.timestamp_ms), read_at)
+                                   : read_at;
         break;
       case SlcanParser::Event::Type::kAck:
       case SlcanParser::Event::Type::kTransmitAck:
@@ -221,9 +227,11 @@ void SlcanTransport::open() {
       std::lock_guard<std::mutex> lock(mutex_);
       parser_.reset();
       frames_.clear();
+      adapter_clock_.reset();
     }
     command("C\r", false);  // close the channel if it was left open
     command(rate, true);
+    if (options_.timestamps) command("Z1\r", false);  // optional: not every adapter has stamps
     command("O\r", true);
   } catch (...) {
     if (!injected_) {

@@ -14,7 +14,8 @@ bool LcmCanTransport::send(const CanFrame& frame) {
 
 bool LcmCanTransport::receive(CanFrame& frame, double timeout_s) {
   if (!inner_->receive(frame, timeout_s)) return false;
-  traffic_.publishCan(bus_, now(), LcmDirection::kRx, frame);
+  // Recorded at its arrival stamp, so that a replay gives the same stamps.
+  traffic_.publishCan(bus_, frame.stamp > 0 ? frame.stamp : now(), LcmDirection::kRx, frame);
   return true;
 }
 

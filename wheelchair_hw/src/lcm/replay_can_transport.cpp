@@ -67,6 +67,7 @@ bool ReplayCanTransport::receive(CanFrame& frame, double timeout_s) {
       continue;
     }
     frame = m.frame;
+    frame.stamp = stamp;
     last_stamp_ = stamp;
     ++received_;
     return true;

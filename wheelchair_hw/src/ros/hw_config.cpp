@@ -103,7 +103,7 @@ HwBaseConfig loadBase(const HwParameters& p, const WheelchairModel& model, HwCon
   HwBaseConfig b;
   b.backend = p.choice("base/backend", "can", {"can", "replay", "sim", "none"});
   for (const std::string& u :
-       p.unknown("base", {"backend", "log", "channel", "realtime", "speed", "transport", "device", "baud", "bitrate",
+       p.unknown("base", {"backend", "log", "channel", "realtime", "speed", "transport", "device", "baud", "bitrate", "adapter_timestamps",
                           "interface", "signals", "ticks_per_rev",
                           "wheel_separation", "wheel_diameter", "max_linear_velocity", "max_angular_velocity",
                           "max_linear_acceleration", "max_angular_acceleration", "watchdog_timeout",
@@ -133,6 +133,7 @@ HwBaseConfig loadBase(const HwParameters& p, const WheelchairModel& model, HwCon
     bool ok = false;
     for (int r : kBitrates) ok = ok || r == b.slcan.bitrate;
     if (!ok) p.fail("base/bitrate", "not an SLCAN bitrate (10k, 20k, 50k, 100k, 125k, 250k, 500k, 800k, 1M)");
+    b.slcan.timestamps = p.boolean("base/adapter_timestamps", b.slcan.timestamps);
   } else if (b.backend == "can") {
     b.socketcan.interface = p.text("base/interface", b.socketcan.interface);
     if (b.socketcan.interface.empty()) p.fail("base/interface", "must not be empty");

@@ -44,6 +44,8 @@
 //     transport        slcan (default) | socketcan
 //     device, baud     SLCAN serial device (default /dev/ttyACM0) and speed (115200)
 //     bitrate          CAN bitrate for SLCAN (default 500000)
+//     adapter_timestamps  SLCAN: stamp frames with the adapter's clock (Z1; default
+//                      true; an adapter that refuses gives read-time stamps)
 //     interface        SocketCAN interface (default can0)
 //     signals          signal map YAML (required for can and replay; the launch file
 //                      passes config/can_signals.yaml)

@@ -239,10 +239,14 @@ void HwNodelet::makeBase() {
     SignalMap map = SignalMap::load(c.signals);  // ConfigError names the file and key
     std::unique_ptr<CanTransport> transport;
     if (c.transport == "slcan") {
-      transport = std::make_unique<SlcanTransport>(c.slcan);
+      SlcanTransport::Options o = c.slcan;
+      o.clock = rosNow;
+      transport = std::make_unique<SlcanTransport>(o);
       base_description_ = "CAN over SLCAN on " + c.slcan.device;
     } else {
-      transport = std::make_unique<SocketCanTransport>(c.socketcan);
+      SocketCanTransport::Options o = c.socketcan;
+      o.clock = rosNow;
+      transport = std::make_unique<SocketCanTransport>(o);
       base_description_ = "SocketCAN " + c.socketcan.interface;
     }
     transport = std::make_unique<LcmCanTransport>(std::move(transport), *traffic_, "base", rosNow);
