@@ -93,7 +93,9 @@ endif()
 # --- end of exploration ---
 
 # --- ROS skin: the MoveBase nodelet (nodelet_plugins.xml, exported in package.xml) ---
-add_library(wheelchair_nav_nodelets src/ros/move_base_nodelet.cpp src/ros/explore_nodelet.cpp)
+add_library(wheelchair_nav_nodelets src/ros/move_base_nodelet.cpp src/ros/explore_nodelet.cpp
+  src/ros/costmap_nodelet.cpp src/ros/global_planner_nodelet.cpp src/ros/controller_nodelet.cpp
+  src/ros/scan_observation.cpp src/ros/tf_pose.cpp src/ros/received_costmap.cpp)
 target_include_directories(wheelchair_nav_nodelets PRIVATE ${catkin_INCLUDE_DIRS})
 target_link_libraries(wheelchair_nav_nodelets wheelchair_nav_ompl wheelchair_ros_conversions ${catkin_LIBRARIES})
 add_dependencies(wheelchair_nav_nodelets ${catkin_EXPORTED_TARGETS})
@@ -109,6 +111,8 @@ if(CATKIN_ENABLE_TESTING)
   target_include_directories(test_explore_small_room PRIVATE ${catkin_INCLUDE_DIRS})
   target_link_libraries(test_explore_small_room ${catkin_LIBRARIES})
   add_dependencies(test_explore_small_room wheelchair_nav_nodelets)
+  # Simulator + SLAM + the Costmap, GlobalPlanner and Controller nodelets.
+  add_rostest(test/nav_parts.test DEPENDENCIES wheelchair_nav_nodelets)
   # scripts/slam_compare on the small room (explore, run_circuit, slam_eval).
   catkin_add_nosetests(test/test_slam_compare.py)
 endif()

@@ -420,6 +420,19 @@ wheelchair_hw::OccupancyGrid Costmap::toOccupancyGrid() const {
   return grid;
 }
 
+OccupancyGrid Costmap::mapFromCostGrid(const OccupancyGrid& cost_grid) {
+  OccupancyGrid map(cost_grid.width(), cost_grid.height(), cost_grid.resolution(), cost_grid.originX(),
+                    cost_grid.originY());
+  const std::vector<int8_t>& in = cost_grid.cells();
+  std::vector<int8_t>& out = map.cells();
+  for (std::size_t i = 0; i < in.size(); ++i) {
+    out[i] = in[i] == OccupancyGrid::kOccupied ? OccupancyGrid::kOccupied
+             : in[i] < 0                       ? OccupancyGrid::kUnknown
+                                               : OccupancyGrid::kFree;
+  }
+  return map;
+}
+
 uint8_t Costmap::costAt(double x, double y) const {
   int cx, cy;
   return worldToCell(x, y, cx, cy) ? cost_[index(cx, cy)] : kLethal;

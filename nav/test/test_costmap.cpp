@@ -212,6 +212,30 @@ TEST(Costmap, ToOccupancyGridKeepsTheGridAndScalesTheCosts) {
   EXPECT_EQ(g.at(59, 10), 0);
 }
 
+TEST(Costmap, ACostGridRebuildsTheSameCostmap) {
+  // Walls, unknown space and live scan marks, all in one costmap.
+  OccupancyGrid g = halfUnknown();
+  std::mt19937 rng(3);
+  std::uniform_int_distribution<int> x(0, 99), y(0, 99), v(0, 100);
+  for (int k = 0; k < 80; ++k) g.set(x(rng), y(rng), static_cast<int8_t>(v(rng)));
+  Costmap cm(g);
+  cm.markPoints({{1.0, 4.0}, {2.2, 0.7}});
+  const OccupancyGrid cost_grid = cm.toOccupancyGrid();
+  const OccupancyGrid map = Costmap::mapFromCostGrid(cost_grid);
+  EXPECT_EQ(map.width(), cm.width());
+  EXPECT_EQ(map.originY(), cm.originY());
+  const Costmap again(map);
+  ASSERT_EQ(again.costs().size(), cm.costs().size());
+  std::size_t lethal = 0, unknown = 0;
+  for (std::size_t i = 0; i < cm.costs().size(); ++i) {
+    ASSERT_EQ(again.costs()[i], cm.costs()[i]) << "cell " << i;
+    lethal += cm.costs()[i] == Costmap::kLethal;
+    unknown += cm.costs()[i] == Costmap::kUnknown;
+  }
+  EXPECT_GT(lethal, 40u);
+  EXPECT_GT(unknown, 1000u);
+}
+
 TEST(Costmap, UnknownCanBeLethal) {
   Costmap::Options o;
   o.unknown_as = Costmap::UnknownAs::kLethal;

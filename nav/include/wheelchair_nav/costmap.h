@@ -108,6 +108,10 @@ class Costmap {
   // The costs as an occupancy grid for rviz: lethal 100, inscribed 99,
   // inflated 0..98, unknown -1.
   wheelchair_hw::OccupancyGrid toOccupancyGrid() const;
+  // The map behind a grid that toOccupancyGrid() gave (lethal cells occupied,
+  // unknown unknown, the rest free): a Costmap of it with the same options has
+  // the same costs. So a costmap can travel as a nav_msgs/OccupancyGrid.
+  static wheelchair_hw::OccupancyGrid mapFromCostGrid(const wheelchair_hw::OccupancyGrid& cost_grid);
   // Distance from a cell's centre to the nearest lethal cell's centre (m),
   // capped at maxObstacleDistance(); 0 off the map.
   double obstacleDistance(int cx, int cy) const;

@@ -29,6 +29,7 @@
 #include "wheelchair_nav/costmap.h"
 #include "wheelchair_nav/explorer.h"
 #include "wheelchair_nav/map_padding.h"
+#include "tf_pose.h"
 
 namespace wheelchair_nav {
 
@@ -123,12 +124,8 @@ void ExploreNodelet::onMap(const nav_msgs::OccupancyGrid::ConstPtr& msg) {
 }
 
 bool ExploreNodelet::lookupPose(Pose2D& pose) {
-  try {
-    pose = wheelchair_hw::fromTransformMsg(tf_->lookupTransform(global_frame_, base_frame_, ros::Time(0)).transform);
-    return true;
-  } catch (const tf2::TransformException&) {
-    return false;
-  }
+  double stamp = 0.0;
+  return lookupPose2D(*tf_, global_frame_, base_frame_, pose, stamp);
 }
 
 // The state of the goal last sent, as the Explorer reads a navigator's.

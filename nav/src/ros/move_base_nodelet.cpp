@@ -14,6 +14,7 @@
 //             ~allow_unknown (false: plan through known free space only; true for
 //             exploration, whose goals lie at the edge of the map), ~stale_pose (0.5 s)
 // A pose older than ~stale_pose (tf) stops the chair; no map yet: no motion.
+// Unknown cells under the chair's footprint count as free (it stands there).
 #include <actionlib/server/simple_action_server.h>
 #include <geometry_msgs/PoseStamped.h>
 #include <geometry_msgs/Twist.h>
@@ -40,6 +41,8 @@
 #include "wheelchair_nav/costmap.h"
 #include "wheelchair_nav/map_padding.h"
 #include "wheelchair_nav/navigator.h"
+#include "scan_observation.h"
+#include "tf_pose.h"
 
 namespace wheelchair_nav {
 
@@ -194,19 +197,7 @@ void MoveBaseNodelet::onScan(const sensor_msgs::LaserScan::ConstPtr& msg) {
   } catch (const tf2::TransformException&) {
     return;  // not localised yet
   }
-  const Pose2D sensor = wheelchair_hw::fromTransformMsg(t.transform);
-  Costmap::Observation o;
-  o.origin = {sensor.x, sensor.y};
-  for (std::size_t i = 0; i < msg->ranges.size(); ++i) {
-    const float r = msg->ranges[i];
-    const double a = msg->angle_min + i * msg->angle_increment;
-    if (std::isnan(r) || r < msg->range_min) continue;
-    const bool hit = std::isfinite(r) && r < msg->range_max;
-    const double d = hit ? r : msg->range_max;
-    double x = 0, y = 0;
-    sensor.transformPoint(d * std::cos(a), d * std::sin(a), x, y);
-    (hit ? o.hits : o.misses).push_back({x, y});
-  }
+  Costmap::Observation o = observationFromScanMsg(*msg, wheelchair_hw::fromTransformMsg(t.transform));
   std::lock_guard<std::mutex> lock(mutex_);
   observations_[msg->header.frame_id] = std::move(o);
 }
@@ -217,14 +208,7 @@ void MoveBaseNodelet::onOdom(const nav_msgs::Odometry::ConstPtr& msg) {
 }
 
 bool MoveBaseNodelet::lookupPose(Pose2D& pose, double& stamp) {
-  try {
-    const geometry_msgs::TransformStamped t = tf_->lookupTransform(global_frame_, base_frame_, ros::Time(0));
-    pose = wheelchair_hw::fromTransformMsg(t.transform);
-    stamp = t.header.stamp.toSec();
-    return true;
-  } catch (const tf2::TransformException&) {
-    return false;
-  }
+  return lookupPose2D(*tf_, global_frame_, base_frame_, pose, stamp);
 }
 
 void MoveBaseNodelet::startGoal(const Pose2D& goal) {
@@ -305,11 +289,14 @@ void MoveBaseNodelet::onTimer(const ros::TimerEvent&) {
   }
   // The chair off the map's edge (the map came before tf, or has not grown
   // since): grow it, so that the planners have the chair on it.
+  // Unknown cells under the chair are free: it stands there.
   const double margin = 2.0;
+  bool grown = false;
   if (!holdsWithMargin(map_, pose.x, pose.y, margin)) {
     map_ = padToInclude(map_, pose.x, pose.y, margin);
-    costmap_->setMap(map_);
+    grown = true;
   }
+  if (clearUnknownUnderFootprint(map_, costmap_->options().footprint, pose) || grown) costmap_->setMap(map_);
   if (!has_goal_) {
     if (moving_) cmd_pub_.publish(geometry_msgs::Twist());
     moving_ = false;
