@@ -8,6 +8,8 @@
 #include <deque>
 #include <random>
 #include <memory>
+#include <thread>
+#include <chrono>
 
 #include "wheelchair_hw/occupancy_grid.h"
 #include "wheelchair_nav/navigator.h"
@@ -99,11 +101,48 @@ TEST(Navigator, ReachesAGoalThroughTheDoor) {
   }
 }
 
+TEST(Navigator, BackgroundReplansLeaveTheControlLoopRunning) {
+  const OccupancyGrid map = room(1.4);
+  Costmap costmap(map);
+  Navigator::Options o;
+  o.background_replans = true;
+  o.replan_interval_s = 2.0;
+  o.replan_time_limit_s = 0.2;
+  o.planner.refine_time_s = 1.0;  // each replan takes its whole time limit (wall)
+  Navigator nav(o);
+  int steps_while_replanning = 0, replans = 0, paths_taken = 0;
+  bool was_replanning = false;
+  std::vector<Pose2D> path_before;
+  const Outcome r = navigate(map, costmap, nav, {2.0, 2.0, 0.0}, {10.0, 6.0, M_PI / 2}, 120.0, [&](double, Costmap&) {
+    // The lockstep loop stands for a real-time one: 2 ms of wall time a step.
+    std::this_thread::sleep_for(std::chrono::milliseconds(2));
+    const bool now = nav.replanning();
+    if (now && !was_replanning) {
+      ++replans;
+      path_before = nav.path();
+    }
+    if (!now && was_replanning && nav.state() == Navigator::State::kFollowing && nav.path().size() > 1 &&
+        (nav.path().size() != path_before.size() || nav.path().front().x != path_before.front().x)) {
+      ++paths_taken;
+    }
+    steps_while_replanning += now ? 1 : 0;
+    was_replanning = now;
+  });
+  EXPECT_EQ(r.state, Navigator::State::kSucceeded) << r.reason;
+  EXPECT_EQ(r.collisions, 0);
+  EXPECT_GE(replans, 2);
+  EXPECT_GE(paths_taken, 1);
+  // Each replan takes 0.2 s of wall time, 100 steps of this loop: the chair is
+  // driven all the while.
+  EXPECT_GT(steps_while_replanning, 20 * replans);
+}
+
 TEST(Navigator, FallsBackToTheGridPathWhenOmplRunsOutOfTime) {
   const OccupancyGrid map = room(1.4);
   Costmap costmap(map);
   Navigator::Options o;
   o.planner.time_limit_s = 1e-4;  // OMPL cannot finish
+  o.planner.guide_fallback = false;  // the planner's own fallback: see OmplPlanner's tests
   std::string reason;
   EXPECT_FALSE(Navigator(o).setGoal({10.0, 6.0, 0.0}, {2.0, 2.0, 0.0}, 0.0, costmap, reason));
   EXPECT_NE(reason.find("no path found within"), std::string::npos) << reason;

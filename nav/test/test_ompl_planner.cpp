@@ -105,6 +105,34 @@ TEST(OmplPlanner, ClosedWallIsUnreachableWithinTheTimeLimit) {
   EXPECT_LT(r.time_s, 0.3 + 0.1);
 }
 
+TEST(OmplPlanner, OutOfTimeItTakesTheGridPathWhenTheFootprintFitsAllAlong) {
+  const Costmap costmap(room(true, 1.0));  // 0.35 m wider than the chair
+  const Pose2D start{2.0, 2.0, 0.0}, goal{10.0, 6.0, M_PI / 2};
+  OmplPlanner::Options o;
+  o.time_limit_s = 1e-4;  // no time left for the search
+  o.guide_fallback = false;
+  const OmplPlanner::Result none = OmplPlanner(o).plan(costmap, start, goal);
+  EXPECT_FALSE(none.ok);
+  EXPECT_TRUE(none.timed_out);
+  EXPECT_NE(none.reason.find("no path found within"), std::string::npos) << none.reason;
+  o.guide_fallback = true;
+  const OmplPlanner::Result r = OmplPlanner(o).plan(costmap, start, goal);
+  expectValidPath(costmap, r, start, goal);
+  EXPECT_TRUE(r.timed_out);
+  EXPECT_TRUE(r.from_guide);
+  // Every step between poses, turns included, keeps the footprint clear.
+  for (std::size_t i = 1; i < r.path.size(); ++i) {
+    const Pose2D& a = r.path[i - 1];
+    const Pose2D& b = r.path[i];
+    const double turn = wheelchair_hw::normalizeAngle(b.theta - a.theta);
+    for (int k = 1; k < 10; ++k) {
+      const double t = k / 10.0;
+      const Pose2D p{a.x + t * (b.x - a.x), a.y + t * (b.y - a.y), a.theta + t * turn};
+      ASSERT_FALSE(costmap.footprintInCollision(p)) << "between poses " << i - 1 << " and " << i;
+    }
+  }
+}
+
 TEST(OmplPlanner, ADoorTooNarrowForTheChairIsNotPassed) {
   const Costmap costmap(room(true, 0.5));  // the chair is 0.65 m wide
   OmplPlanner::Options o;

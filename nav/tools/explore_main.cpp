@@ -4,11 +4,14 @@
 // against the ground truth, CPU and memory). Exit 2 on bad input.
 //
 //   explore [--world NAME] [--slam BACKEND] [--slam-config YAML] [--time-limit S]
-//           [--seed N] [--planner grid|ompl] [--plan-time S] [--replan-time S] [--max-range M] [--sensors YAML]
+//           [--seed N] [--planner grid|ompl] [--plan-time S] [--replan-time S] [--guide-fallback on|off]
+//           [--max-range M] [--sensors YAML]
 //           [--potential-scale K] [--gain-scale K] [--min-frontier-size M] [--out DIR]
 //
 // --plan-time: the OMPL planner's limit per goal plan (wall s; default 0.5);
 // --replan-time: its limit for the replans while following (default: --plan-time).
+// --guide-fallback: OMPL out of time takes the grid path when the footprint fits
+// all along it (default on).
 // --potential-scale, --gain-scale, --min-frontier-size: the frontier cost, as explore_lite's.
 //
 // With --out, DIR gets the SLAM map (map.yaml/.pgm, map.png), path.png (SLAM,
@@ -138,7 +141,10 @@ int main(int argc, char** argv) {
       else if (k == "--max-range") o.max_range_m = wheelchair_hw::UsageError::positiveNumber(k, v);
       else if (k == "--sensors") o.sensors = v;
       else if (k == "--seed") o.seed = wheelchair_hw::UsageError::integer(k, v, 0);
-      else if (k == "--planner") {
+      else if (k == "--guide-fallback") {
+        if (v != "on" && v != "off") throw wheelchair_hw::UsageError("--guide-fallback: on or off");
+        o.navigator.planner.guide_fallback = v == "on";
+      } else if (k == "--planner") {
         if (v != "grid" && v != "ompl") throw wheelchair_hw::UsageError("--planner: grid or ompl");
         o.navigator.use_grid_planner = v == "grid";
       } else if (k == "--out") out = v;

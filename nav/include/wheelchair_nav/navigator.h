@@ -1,5 +1,7 @@
 #pragma once
 
+#include <future>
+#include <memory>
 #include <string>
 #include <vector>
 
@@ -33,6 +35,12 @@ class Navigator {
     // OMPL's time limit for those periodic replans (s; 0: planner.time_limit_s).
     // One that runs out of time keeps the current path.
     double replan_time_limit_s = 0.0;
+    // Periodic replans on a thread of their own, on a copy of the costmap,
+    // while the chair follows its current path; a later update() takes the
+    // result. For a control loop in real time (the MoveBase nodelet), where a
+    // replan must not hold up the commands. Off, they run inside update(), in
+    // step with a lockstep simulation.
+    bool background_replans = false;
     // No periodic replans this near the goal: a new path there only moves
     // the last few centimetres about.
     double replan_min_distance_m = 1.0;
@@ -66,12 +74,31 @@ class Navigator {
   // Throws std::invalid_argument naming a bad option.
   Navigator() : Navigator(Options()) {}
   explicit Navigator(Options options);
+  // Background replans refer to this navigator: it stays where it is.
+  Navigator(const Navigator&) = delete;
+  Navigator& operator=(const Navigator&) = delete;
 
+  // A plan to `goal` (with grid_fallback when OMPL runs out of time): what
+  // setGoal() starts from. Const and touches no state, so it may run on
+  // another thread while update() drives the current goal.
+  struct Plan {
+    bool ok = false;
+    std::string reason;
+    bool timed_out = false;  // OMPL found nothing in time (no grid fallback either)
+    std::vector<wheelchair_hw::Pose2D> path;
+  };
+  Plan planGoal(const wheelchair_hw::Pose2D& goal, const wheelchair_hw::Pose2D& pose, const Costmap& costmap,
+                bool periodic = false) const;
   // Plans to `goal`; false with a reason (goal in an obstacle, off the map,
   // unreachable, ...) and the state stays or becomes kAborted.
   bool setGoal(const wheelchair_hw::Pose2D& goal, const wheelchair_hw::Pose2D& pose, double now,
                const Costmap& costmap, std::string& reason);
+  // setGoal() with a plan made beforehand by planGoal().
+  bool setGoal(const wheelchair_hw::Pose2D& goal, const wheelchair_hw::Pose2D& pose, double now, const Plan& plan,
+               std::string& reason);
   void cancel();
+  // Whether a background replan is running.
+  bool replanning() const { return pending_.valid(); }
 
   // One control step. pose_stamp: when the pose was measured (same clock as now).
   Output update(const wheelchair_hw::Pose2D& pose, double pose_stamp, const wheelchair_hw::VelocityCommand& velocity,
@@ -92,6 +119,8 @@ class Navigator {
   Output step(const wheelchair_hw::Pose2D& pose, double pose_stamp, const wheelchair_hw::VelocityCommand& velocity,
               double now, double dt, const Costmap& costmap);
   bool madeProgress(const wheelchair_hw::Pose2D& pose);
+  // Leaves a background replan to finish on its own; its result is not used.
+  void dropPendingReplan();
   Output abort(const std::string& why, const wheelchair_hw::VelocityCommand& velocity, double dt);
   Output startRecovery(const wheelchair_hw::Pose2D& pose, double now, const wheelchair_hw::VelocityCommand& velocity,
                        double dt, const Costmap& costmap, const std::string& why);
@@ -106,6 +135,7 @@ class Navigator {
   std::string reason_;
   wheelchair_hw::Pose2D goal_;
   double last_plan_ = 0.0;
+  bool last_plan_timed_out_ = false;  // OMPL found nothing within its time limit
   double blocked_since_ = -1.0;
   wheelchair_hw::Pose2D progress_pose_;
   double progress_time_ = 0.0;
@@ -120,6 +150,9 @@ class Navigator {
   double recovery_direction_ = 1.0;  // +1 counter-clockwise
   double recovery_last_yaw_ = 0.0;
   std::string recovery_cause_;
+  // Background replans (last, so that they are waited for before the rest goes).
+  std::future<Plan> pending_;
+  std::vector<std::future<Plan>> dropped_;
 };
 
 }  // namespace wheelchair_nav

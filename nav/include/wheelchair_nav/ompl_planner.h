@@ -47,6 +47,11 @@ class OmplPlanner {
     double waypoint_spacing_m = 0.05;  // of the returned path
     // Rotation weight of SE(2) distances (m per rad): turning on the spot counts.
     double rotation_weight_m = 0.3;
+    // When the search runs out of time: the grid planner's path instead, with
+    // the chair facing along it, if every motion along it (turns included) is
+    // collision-free for the footprint. Checked before the search, within the
+    // time limit. Narrow doors are where OMPL runs out of time.
+    bool guide_fallback = true;
   };
 
   struct Result {
@@ -56,6 +61,8 @@ class OmplPlanner {
     double length_m = 0.0;
     double time_s = 0.0;           // wall time of plan()
     double first_solution_s = -1;  // when the planner first had a solution
+    bool timed_out = false;   // the search found no path within the time limit
+    bool from_guide = false;  // ok with the checked grid path (guide_fallback)
   };
 
   // Throws std::invalid_argument naming a bad option.

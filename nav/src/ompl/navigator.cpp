@@ -1,6 +1,7 @@
 #include "wheelchair_nav/navigator.h"
 
 #include <algorithm>
+#include <chrono>
 #include <cmath>
 #include <stdexcept>
 
@@ -47,34 +48,55 @@ OmplPlanner::Options Navigator::replannerOptions(const Options& o) {
   return p;
 }
 
-bool Navigator::plan(const Pose2D& pose, double now, const Costmap& costmap, std::string& reason, bool periodic) {
-  last_plan_ = now;
+Navigator::Plan Navigator::planGoal(const Pose2D& goal, const Pose2D& pose, const Costmap& costmap,
+                                    bool periodic) const {
+  Plan p;
   if (options_.use_grid_planner) {
-    const GridPlanner::Result r = grid_.plan(costmap, pose, goal_);
-    if (!r.ok) {
-      reason = r.reason;
-      return false;
-    }
-    controller_.setPath(r.path);
-    return true;
+    GridPlanner::Result r = grid_.plan(costmap, pose, goal);
+    p.ok = r.ok;
+    p.reason = r.reason;
+    p.path = std::move(r.path);
+    return p;
   }
-  const OmplPlanner::Result r = (periodic ? replanner_ : ompl_).plan(costmap, pose, goal_);
-  if (r.ok) {
-    controller_.setPath(r.path);
-    return true;
-  }
-  reason = r.reason;
-  if (!options_.grid_fallback || r.reason.find("no path found within") == std::string::npos) return false;
+  OmplPlanner::Result r = (periodic ? replanner_ : ompl_).plan(costmap, pose, goal);
+  p.ok = r.ok;
+  p.reason = r.reason;
+  p.timed_out = r.timed_out && !r.ok;
+  p.path = std::move(r.path);
+  if (p.ok || !options_.grid_fallback || !r.timed_out) return p;
   // OMPL ran out of time (a narrow passage, a long way round): the grid path,
   // which the controller's footprint check guards.
-  const GridPlanner::Result g = grid_.plan(costmap, pose, goal_);
-  if (!g.ok) return false;
-  controller_.setPath(g.path);
+  GridPlanner::Result g = grid_.plan(costmap, pose, goal);
+  if (!g.ok) return p;
+  p.ok = true;
+  p.timed_out = false;
+  p.path = std::move(g.path);
+  return p;
+}
+
+bool Navigator::plan(const Pose2D& pose, double now, const Costmap& costmap, std::string& reason, bool periodic) {
+  last_plan_ = now;
+  Plan p = planGoal(goal_, pose, costmap, periodic);
+  last_plan_timed_out_ = p.timed_out;
+  if (!p.ok) {
+    reason = p.reason;
+    return false;
+  }
+  controller_.setPath(std::move(p.path));
   return true;
+}
+
+void Navigator::dropPendingReplan() {
+  if (pending_.valid()) dropped_.push_back(std::move(pending_));
 }
 
 bool Navigator::setGoal(const Pose2D& goal, const Pose2D& pose, double now, const Costmap& costmap,
                         std::string& reason) {
+  return setGoal(goal, pose, now, planGoal(goal, pose, costmap), reason);
+}
+
+bool Navigator::setGoal(const Pose2D& goal, const Pose2D& pose, double now, const Plan& plan, std::string& reason) {
+  dropPendingReplan();
   goal_ = goal;
   recoveries_ = 0;
   blocked_since_ = -1.0;
@@ -82,19 +104,23 @@ bool Navigator::setGoal(const Pose2D& goal, const Pose2D& pose, double now, cons
   progress_time_ = now;
   best_yaw_error_ = 1e9;
   have_last_command_ = false;
-  if (!plan(pose, now, costmap, reason)) {
+  last_plan_ = now;
+  last_plan_timed_out_ = plan.timed_out;
+  if (!plan.ok) {
     controller_.clear();
     state_ = State::kAborted;
-    reason_ = "goal rejected: " + reason;
+    reason_ = "goal rejected: " + plan.reason;
     reason = reason_;
     return false;
   }
+  controller_.setPath(plan.path);
   state_ = State::kFollowing;
   reason_.clear();
   return true;
 }
 
 void Navigator::cancel() {
+  dropPendingReplan();
   controller_.clear();
   state_ = State::kIdle;
   reason_.clear();
@@ -110,6 +136,7 @@ VelocityCommand Navigator::brake(const VelocityCommand& v, double dt) const {
 }
 
 Navigator::Output Navigator::abort(const std::string& why, const VelocityCommand& velocity, double dt) {
+  dropPendingReplan();
   controller_.clear();
   state_ = State::kAborted;
   reason_ = why;
@@ -126,6 +153,7 @@ Navigator::Output Navigator::startRecovery(const Pose2D& pose, double now, const
     return abort("aborted after " + std::to_string(recoveries_) + " recoveries: " + why, velocity, dt);
   }
   ++recoveries_;
+  dropPendingReplan();
   state_ = State::kRecovering;
   recovery_cause_ = why;
   recovery_turned_ = 0.0;
@@ -163,6 +191,12 @@ Navigator::Output Navigator::update(const Pose2D& pose, double pose_stamp, const
 
 Navigator::Output Navigator::step(const Pose2D& pose, double pose_stamp, const VelocityCommand& velocity, double now,
                                   double dt, const Costmap& costmap) {
+  // Dropped background replans that have finished are let go.
+  dropped_.erase(std::remove_if(dropped_.begin(), dropped_.end(),
+                                [](std::future<Plan>& f) {
+                                  return f.wait_for(std::chrono::seconds(0)) == std::future_status::ready;
+                                }),
+                 dropped_.end());
   Output out;
   out.state = state_;
   if (state_ == State::kIdle || state_ == State::kSucceeded || state_ == State::kAborted) {
@@ -230,15 +264,32 @@ Navigator::Output Navigator::step(const Pose2D& pose, double pose_stamp, const V
     return startRecovery(pose, now, velocity, dt, costmap,
                          "no progress for " + std::to_string(static_cast<int>(options_.progress_timeout_s)) + " s");
   }
+  // A periodic replan that runs out of time keeps the current path (the
+  // controller still checks it against the costmap); one that finds the goal
+  // unreachable or in an obstacle starts a recovery.
   const double to_goal = std::hypot(goal_.x - pose.x, goal_.y - pose.y);
-  if (now - last_plan_ >= options_.replan_interval_s && to_goal > options_.replan_min_distance_m &&
-      !controller_.rotatingToGoal()) {
-    // A periodic replan that runs out of time keeps the current path (the
-    // controller still checks it against the costmap); one that finds the
-    // goal unreachable or in an obstacle starts a recovery.
-    std::string why;
-    if (!plan(pose, now, costmap, why, true) && why.find("no path found within") == std::string::npos) {
-      return startRecovery(pose, now, velocity, dt, costmap, why);
+  if (pending_.valid()) {
+    if (pending_.wait_for(std::chrono::seconds(0)) == std::future_status::ready) {
+      Plan p = pending_.get();
+      last_plan_timed_out_ = p.timed_out;
+      if (p.ok) {
+        controller_.setPath(std::move(p.path));
+      } else if (!p.timed_out) {
+        return startRecovery(pose, now, velocity, dt, costmap, p.reason);
+      }
+    }
+  } else if (now - last_plan_ >= options_.replan_interval_s && to_goal > options_.replan_min_distance_m &&
+             !controller_.rotatingToGoal()) {
+    if (options_.background_replans) {
+      last_plan_ = now;
+      auto copy = std::make_shared<const Costmap>(costmap);
+      const Pose2D from = pose, to = goal_;
+      pending_ = std::async(std::launch::async, [this, copy, from, to] { return planGoal(to, from, *copy, true); });
+    } else {
+      std::string why;
+      if (!plan(pose, now, costmap, why, true) && !last_plan_timed_out_) {
+        return startRecovery(pose, now, velocity, dt, costmap, why);
+      }
     }
   }
 
@@ -246,6 +297,7 @@ Navigator::Output Navigator::step(const Pose2D& pose, double pose_stamp, const V
   out.command = c.command;
   switch (c.status) {
     case PurePursuitController::Status::kGoalReached:
+      dropPendingReplan();
       state_ = State::kSucceeded;
       controller_.clear();
       break;

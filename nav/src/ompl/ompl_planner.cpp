@@ -55,6 +55,20 @@ std::shared_ptr<ob::SE2StateSpace> makeSpace(const OmplPlanner::Options& o) {
   }
 }
 
+// The path with each heading along the chord from span_m behind to span_m
+// ahead (the goal's heading kept at the end).
+std::vector<Pose2D> headingsAlong(std::vector<Pose2D> path, double span_m, double spacing_m) {
+  const int n = static_cast<int>(path.size());
+  const int k = std::max(1, static_cast<int>(std::lround(span_m / spacing_m)));
+  std::vector<Pose2D> out = path;
+  for (int i = 0; i + 1 < n; ++i) {
+    const Pose2D& a = path[std::max(0, i - k)];
+    const Pose2D& b = path[std::min(n - 1, i + k)];
+    if (a.x != b.x || a.y != b.y) out[i].theta = std::atan2(b.y - a.y, b.x - a.x);
+  }
+  return out;
+}
+
 // Draws most samples near a guide path (the grid planner's), the rest
 // uniformly: narrow doors and long corridors need far fewer samples.
 class GuidedSampler : public ob::StateSampler {
@@ -262,6 +276,35 @@ OmplPlanner::Result OmplPlanner::plan(const Costmap& costmap, const Pose2D& star
   }
   setup.setup();
 
+  // A grid path as a path in its own right, if the footprint fits all along
+  // it: the smoothed guide, else the unsmoothed cell path (it keeps to the
+  // middle of the cost valley, so it meets a door square on) with its headings
+  // averaged over a few spans, so that the chair does not turn in a doorway.
+  std::vector<Pose2D> guided;
+  auto fits = [&](const std::vector<Pose2D>& grid_path) {
+    std::vector<Pose2D> p{from};
+    p.insert(p.end(), grid_path.begin(), grid_path.end());
+    ob::ScopedState<ob::SE2StateSpace> a(space), b(space);
+    for (std::size_t i = 1; i < p.size(); ++i) {
+      a->setXY(p[i - 1].x, p[i - 1].y);
+      a->setYaw(omplYaw(p[i - 1].theta));
+      b->setXY(p[i].x, p[i].y);
+      b->setYaw(omplYaw(p[i].theta));
+      if (!si->checkMotion(a.get(), b.get())) return false;
+    }
+    guided = std::move(p);
+    return true;
+  };
+  if (o.guide_fallback && !guide.empty() && !fits(guide)) {
+    GridPlanner::Options go;
+    go.allow_unknown = o.allow_unknown;
+    go.smooth = false;
+    const GridPlanner::Result raw = GridPlanner(go).plan(costmap, from, goal);
+    for (double span_m : {0.3, 0.6, 1.0}) {
+      if (!raw.ok || fits(headingsAlong(raw.path, span_m, costmap.resolution()))) break;
+    }
+  }
+
   // Stops at the limit, or refine_time_s after the first exact solution; a
   // fifth of the limit is kept for the simplifier.
   const double search_end = t0 + (o.simplify ? 0.8 : 1.0) * o.time_limit_s;
@@ -282,9 +325,32 @@ OmplPlanner::Result OmplPlanner::plan(const Costmap& costmap, const Pose2D& star
   const ob::PlannerStatus status = setup.solve(stop);
   if (first < 0.0 && pdef->hasExactSolution()) first = now();
   if (status != ob::PlannerStatus::EXACT_SOLUTION) {
-    return fail(status == ob::PlannerStatus::APPROXIMATE_SOLUTION || status == ob::PlannerStatus::TIMEOUT
-                    ? "no path found within " + std::to_string(o.time_limit_s) + " s (goal unreachable or too hard)"
-                    : std::string("planner failed: ") + status.asString());
+    r.timed_out = status == ob::PlannerStatus::APPROXIMATE_SOLUTION || status == ob::PlannerStatus::TIMEOUT;
+    if (r.timed_out && !guided.empty()) {
+      if (from.x != start.x || from.y != start.y || from.theta != start.theta) r.path.push_back(start);
+      // Resampled to the waypoint spacing, as OMPL's paths are.
+      r.path.push_back(guided.front());
+      for (std::size_t i = 1; i < guided.size(); ++i) {
+        const Pose2D& a = guided[i - 1];
+        const Pose2D& b = guided[i];
+        const double turn = wheelchair_hw::normalizeAngle(b.theta - a.theta);
+        const int steps = std::max(1, static_cast<int>(std::ceil(std::hypot(b.x - a.x, b.y - a.y) / o.waypoint_spacing_m)));
+        for (int k = 1; k < steps; ++k) {
+          const double t = static_cast<double>(k) / steps;
+          r.path.push_back({a.x + t * (b.x - a.x), a.y + t * (b.y - a.y), wheelchair_hw::normalizeAngle(a.theta + t * turn)});
+        }
+        r.path.push_back(b);
+      }
+      for (std::size_t i = 1; i < r.path.size(); ++i) {
+        r.length_m += std::hypot(r.path[i].x - r.path[i - 1].x, r.path[i].y - r.path[i - 1].y);
+      }
+      r.ok = true;
+      r.from_guide = true;
+      r.time_s = now() - t0;
+      return r;
+    }
+    return fail(r.timed_out ? "no path found within " + std::to_string(o.time_limit_s) + " s (goal unreachable or too hard)"
+                            : std::string("planner failed: ") + status.asString());
   }
   r.first_solution_s = first - t0;
   if (o.simplify) setup.simplifySolution(std::max(0.0, t0 + o.time_limit_s - now()));

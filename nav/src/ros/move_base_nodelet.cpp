@@ -30,7 +30,10 @@
 #include <tf2_ros/buffer.h>
 #include <tf2_ros/transform_listener.h>
 
+#include <algorithm>
+#include <chrono>
 #include <cmath>
+#include <future>
 #include <map>
 #include <memory>
 #include <mutex>
@@ -68,6 +71,9 @@ class MoveBaseNodelet : public nodelet::Nodelet {
   void onTimer(const ros::TimerEvent&);
   bool lookupPose(Pose2D& pose, double& stamp);
   void startGoal(const Pose2D& goal);  // with mutex_ held
+  void takePlannedGoal(double now);    // with mutex_ held
+  void rejectGoal(const Pose2D& goal, const std::string& reason);  // with mutex_ held
+  void dropPlanning();                 // with mutex_ held
   void publishStatus(const std::string& text);
   void publishPlan();
   void publishCostmap();
@@ -85,6 +91,12 @@ class MoveBaseNodelet : public nodelet::Nodelet {
   bool action_goal_ = false;  // the current goal came through the action
   bool moving_ = false;       // cmd_vel sent since the last stop
   std::string last_status_;
+  // A new goal is planned on a thread of its own (the control timer keeps
+  // running); the timer takes the plan when it is ready. Declared after
+  // navigator_, so that they finish before it goes.
+  std::future<Navigator::Plan> planning_;
+  Pose2D planning_goal_, planning_pose_;
+  std::vector<std::future<Navigator::Plan>> dropped_plans_;
 
   std::unique_ptr<tf2_ros::Buffer> tf_;
   std::unique_ptr<tf2_ros::TransformListener> tf_listener_;
@@ -109,6 +121,7 @@ void MoveBaseNodelet::onInit() {
   no.planner.allow_unknown = allow_unknown;
   stale_pose_s_ = pnh.param("stale_pose", 0.5);
   no.stale_pose_s = stale_pose_s_;
+  no.background_replans = true;  // a replan must not hold up cmd_vel
   global_frame_ = pnh.param<std::string>("global_frame", global_frame_);
   base_frame_ = pnh.param<std::string>("base_frame", base_frame_);
   const double rate = pnh.param("controller_frequency", 10.0);
@@ -214,24 +227,53 @@ bool MoveBaseNodelet::lookupPose(Pose2D& pose, double& stamp) {
 void MoveBaseNodelet::startGoal(const Pose2D& goal) {
   Pose2D pose;
   double stamp = 0.0;
-  std::string reason;
   if (!costmap_) {
-    reason = "no map yet";
+    rejectGoal(goal, "no map yet");
   } else if (!lookupPose(pose, stamp)) {
-    reason = "no pose: " + global_frame_ + " -> " + base_frame_ + " is not on tf";
-  } else if (navigator_->setGoal(goal, pose, ros::Time::now().toSec(), *costmap_, reason)) {
+    rejectGoal(goal, "no pose: " + global_frame_ + " -> " + base_frame_ + " is not on tf");
+  } else {
+    // Planned on a copy of the costmap; the chair goes on with its current
+    // goal (or stays stopped) meanwhile, and the timer takes the plan.
+    dropPlanning();
+    auto copy = std::make_shared<const Costmap>(*costmap_);
+    const Navigator* nav = navigator_.get();
+    planning_goal_ = goal;
+    planning_pose_ = pose;
+    planning_ = std::async(std::launch::async, [nav, copy, goal, pose] { return nav->planGoal(goal, pose, *copy); });
+    publishStatus("planning");
+  }
+}
+
+void MoveBaseNodelet::takePlannedGoal(double now) {
+  const Navigator::Plan plan = planning_.get();
+  std::string reason;
+  if (navigator_->setGoal(planning_goal_, planning_pose_, now, plan, reason)) {
     has_goal_ = true;
     publishPlan();
     publishStatus("following");
     return;
   }
+  rejectGoal(planning_goal_, reason);
+}
+
+void MoveBaseNodelet::rejectGoal(const Pose2D& goal, const std::string& reason) {
   has_goal_ = false;
+  navigator_->cancel();
   NODELET_WARN("MoveBase: goal (%.2f, %.2f) rejected: %s", goal.x, goal.y, reason.c_str());
   publishStatus("aborted: " + reason);
   if (action_goal_ && server_->isActive()) {
     server_->setAborted(move_base_msgs::MoveBaseResult(), reason);
   }
   action_goal_ = false;
+}
+
+void MoveBaseNodelet::dropPlanning() {
+  if (planning_.valid()) dropped_plans_.push_back(std::move(planning_));
+  dropped_plans_.erase(std::remove_if(dropped_plans_.begin(), dropped_plans_.end(),
+                                      [](std::future<Navigator::Plan>& f) {
+                                        return f.wait_for(std::chrono::seconds(0)) == std::future_status::ready;
+                                      }),
+                       dropped_plans_.end());
 }
 
 void MoveBaseNodelet::onSimpleGoal(const geometry_msgs::PoseStamped::ConstPtr& msg) {
@@ -261,6 +303,7 @@ void MoveBaseNodelet::onActionGoal() {
 
 void MoveBaseNodelet::onPreempt() {
   std::lock_guard<std::mutex> lock(mutex_);
+  dropPlanning();
   navigator_->cancel();
   has_goal_ = false;
   action_goal_ = false;
@@ -271,6 +314,9 @@ void MoveBaseNodelet::onPreempt() {
 void MoveBaseNodelet::onTimer(const ros::TimerEvent&) {
   std::lock_guard<std::mutex> lock(mutex_);
   if (!costmap_ || !navigator_) return;
+  if (planning_.valid() && planning_.wait_for(std::chrono::seconds(0)) == std::future_status::ready) {
+    takePlannedGoal(ros::Time::now().toSec());
+  }
   std::vector<Costmap::Observation> obs;
   for (const auto& kv : observations_) obs.push_back(kv.second);
   costmap_->replaceObservations(obs);
@@ -308,9 +354,16 @@ void MoveBaseNodelet::onTimer(const ros::TimerEvent&) {
   twist.angular.z = out.command.angular;
   cmd_pub_.publish(twist);
   moving_ = true;
+  const bool ended = out.state == Navigator::State::kSucceeded || out.state == Navigator::State::kAborted;
+  if (planning_.valid()) {
+    // The previous goal goes on while the new one is planned; its end is not
+    // reported (the status and the action are the new goal's).
+    if (ended) has_goal_ = false;
+    return;
+  }
   const std::string state = Navigator::stateName(out.state);
   publishStatus(out.reason.empty() ? state : state + ": " + out.reason);
-  if (out.state == Navigator::State::kSucceeded || out.state == Navigator::State::kAborted) {
+  if (ended) {
     has_goal_ = false;
     if (action_goal_ && server_->isActive()) {
       if (out.state == Navigator::State::kSucceeded) {
