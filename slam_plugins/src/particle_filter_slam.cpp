@@ -30,7 +30,7 @@ ParticleFilterSlam::Options ParticleFilterSlam::readOptions(const SlamConfig& co
                "min_inlier_fraction", "max_correction", "max_rotation_correction", "prior_sigma_xy",
                "prior_sigma_theta", "sigma_xy_per_m",
                "sigma_xy_per_rad", "sigma_theta_per_m", "sigma_theta_per_rad", "proposal", "proposal_scale", "likelihood_beams",
-               "resample_threshold", "track_scans", "map_export"});
+               "resample_threshold", "track_scans", "tracked_margin", "refine_ratio", "map_export"});
   Options o;
   readMapMatcherOptions(r, o);
   o.prior_sigma_xy = r.number("prior_sigma_xy", o.prior_sigma_xy);
@@ -44,6 +44,8 @@ ParticleFilterSlam::Options ParticleFilterSlam::readOptions(const SlamConfig& co
   o.proposal = r.text("proposal", o.proposal);
   o.proposal_scale = r.number("proposal_scale", o.proposal_scale);
   o.track_scans = r.boolean("track_scans", o.track_scans);
+  o.tracked_margin = r.number("tracked_margin", o.tracked_margin);
+  o.refine_ratio = r.number("refine_ratio", o.refine_ratio);
   o.map_export = r.text("map_export", o.map_export);
 
   checkMapMatcherOptions(r, o, config.options.resolution);
@@ -59,6 +61,8 @@ ParticleFilterSlam::Options ParticleFilterSlam::readOptions(const SlamConfig& co
   if (!(o.proposal_scale > 0.0)) r.fail("proposal_scale", "must be > 0");
   if (!(o.likelihood_beams > 0.0)) r.fail("likelihood_beams", "must be > 0");
   if (!(o.resample_threshold >= 0.0 && o.resample_threshold <= 1.0)) r.fail("resample_threshold", "must be in [0, 1]");
+  if (!(o.tracked_margin >= 0.0 && o.tracked_margin < 1.0)) r.fail("tracked_margin", "must be in [0, 1)");
+  if (!(o.refine_ratio >= 1.0)) r.fail("refine_ratio", "must be >= 1");
   if (o.map_export != "trinary" && o.map_export != "probability") r.fail("map_export", "must be trinary or probability");
   return o;
 }
@@ -80,6 +84,8 @@ void ParticleFilterSlam::configureBackend(const SlamConfig& config) {
   s.loss.scale = o.loss_scale;
   s.max_iterations = o.max_iterations;
   s.inlier_distance = o.inlier_distance;
+  s.start_margin = o.tracked_margin;
+  s.refine_ratio = o.refine_ratio;
   matcher_ = ScanMatcher(s);
   if (!pool_ || pool_->threads() != options().threads) pool_ = std::make_unique<WorkerPool>(options().threads);
   seed_ = options().seed;
@@ -138,16 +144,19 @@ double ParticleFilterSlam::logLikelihood(const ScanMatcher::Result& m) const {
   return -m.cost / (2.0 * o.loss_scale * o.loss_scale) * (o.likelihood_beams / n);
 }
 
-ScanMatcher::Result ParticleFilterSlam::matchFrom(const LikelihoodFieldMap& map, const Pose2D& start,
-                                                  bool& refused) const {
+ScanMatcher::Result ParticleFilterSlam::matchFrom(const LikelihoodFieldMap& map, const Pose2D& start, bool has_second,
+                                                  const Pose2D& second, bool& refused, Pose2D& from) const {
   const Options& o = pf_options_;
   const bool use_prior = o.prior_sigma_xy > 0.0 || o.prior_sigma_theta > 0.0;
   const ScanMatcher::Prior prior = priorAt(start);
-  ScanMatcher::Result m = matcher_.match(map.field(), points_, start, use_prior ? &prior : nullptr);
-  refused = !matchAcceptable(m, start);
+  std::vector<Pose2D> starts{start};
+  if (has_second) starts.push_back(second);
+  ScanMatcher::Result m = matcher_.match(map.field(), points_, starts, use_prior ? &prior : nullptr);
+  from = starts[static_cast<std::size_t>(m.start)];
+  refused = !matchAcceptable(m, from);
   if (refused) {
     const int iterations = m.iterations;
-    m = matcher_.evaluate(map.field(), points_, start);
+    m = matcher_.evaluate(map.field(), points_, from);
     m.iterations = iterations;
   }
   return m;
@@ -160,10 +169,14 @@ void ParticleFilterSlam::sampleThenMatch(std::size_t i, const Pose2D& delta, Pro
   // A lone particle has nothing to be weighed against: it follows the odometry
   // and the match (a plain scan-matching tracker) instead of a random draw.
   const MotionNoise noise = particles_.size() > 1 ? motionNoise(delta) : MotionNoise();
-  const Pose2D noisy(delta.x + rng.normal(noise.sigma_xy), delta.y + rng.normal(noise.sigma_xy),
-                     delta.theta + rng.normal(noise.sigma_theta));
+  // (Drawn θ, y, x: the order GCC evaluated the earlier one-expression draw in.)
+  const double nt = rng.normal(noise.sigma_theta), ny = rng.normal(noise.sigma_xy), nx = rng.normal(noise.sigma_xy);
+  const Pose2D noisy(delta.x + nx, delta.y + ny, delta.theta + nt);
+  // The same draw on the tracked increment: the second start.
+  const Pose2D tracked(tracked_delta_.x + nx, tracked_delta_.y + ny, tracked_delta_.theta + nt);
   // Proposal: the drawn pose refined by matching the scan to the particle's map.
-  const ScanMatcher::Result m = matchFrom(p.map, p.pose * noisy, out.refused);
+  Pose2D from;
+  const ScanMatcher::Result m = matchFrom(p.map, p.pose * noisy, has_tracked_, p.pose * tracked, out.refused, from);
   out.iterations = m.iterations;
   p.pose = m.pose;
   // Weight: the likelihood of the scan at that pose.
@@ -172,8 +185,10 @@ void ParticleFilterSlam::sampleThenMatch(std::size_t i, const Pose2D& delta, Pro
 
 void ParticleFilterSlam::matchMode(std::size_t first, const Pose2D& delta, Proposal& out) const {
   const Particle& p = particles_[first];
-  const Pose2D predicted = p.pose * delta;
-  const ScanMatcher::Result m = matchFrom(p.map, predicted, out.refused);
+  // The prediction: odometry's, or the tracked one when that fits the map better.
+  Pose2D predicted;
+  const ScanMatcher::Result m =
+      matchFrom(p.map, p.pose * delta, has_tracked_, p.pose * tracked_delta_, out.refused, predicted);
   out.iterations = m.iterations;
   out.mode = m.pose;
   out.log_likelihood = logLikelihood(m);
@@ -317,6 +332,11 @@ Pose2D ParticleFilterSlam::integrate(const PointCloud& cloud, const Pose2D& pred
   // take the tracked motion instead (corrected by matching the scans between).
   const bool tracked = (pf_options_.track_scans && particles_.size() == 1) || !options().use_odometry;
   const Pose2D delta = tracked ? last_estimate_.between(predicted) : last_odometry_.between(odometry);
+  // The tracked increment as a second start of the matches: odometry can be
+  // off by more than the matcher's basin over one integration, the scans
+  // tracked one by one since the last integration rarely are.
+  has_tracked_ = pf_options_.track_scans && !tracked;
+  tracked_delta_ = has_tracked_ ? last_estimate_.between(predicted) : delta;
   ScanMatcher::collectPoints(cloud, pf_options_.point_spacing, static_cast<std::size_t>(pf_options_.max_points),
                              points_);
 

@@ -2,11 +2,13 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <fstream>
 #include <functional>
 #include <iostream>
 #include <map>
 #include <memory>
 #include <string>
+#include <utility>
 #include <vector>
 
 #include "slam_plugins/backend_registry.h"
@@ -30,6 +32,8 @@ struct RunResult {
   double odometry_error = 0.0;  // m, of odometry at the end
   std::vector<wheelchair_hw::StampedPose> trajectory;
   std::vector<double> integrated_stamps;
+  // At every integration: the reported pose and the truth (map frame).
+  std::vector<std::pair<Pose2D, Pose2D>> online;
   wheelchair_hw::OccupancyGrid map;
   CostSummary cost;
   ParticleFilterSlam::Stats stats;
@@ -41,12 +45,14 @@ class Feeder : public wheelchair_sim::CircuitRunner::Listener {
   void onScan(const wheelchair_sim::Simulation& sim, const wheelchair_hw::Scan& scan) override {
     if (slam_.addScan(scan, sim.odometry())) {
       stamps.push_back(scan.stamp);
+      online.push_back({slam_.pose(), sim.groundTruth()});
       if (on_) on_(slam_, scan.stamp);
     }
     truth[scan.stamp] = sim.groundTruth();
   }
   std::map<double, Pose2D> truth;
   std::vector<double> stamps;
+  std::vector<std::pair<Pose2D, Pose2D>> online;  // truth in the world
 
  private:
   ParticleFilterSlam& slam_;
@@ -63,10 +69,10 @@ SlamConfig pfConfig(int particles = 30, int threads = 1, uint64_t seed = 1) {
 }
 
 RunResult run(const SlamConfig& config, const std::string& world = "small_room", uint64_t sim_seed = 1,
-              const OnIntegration& on = nullptr) {
+              const OnIntegration& on = nullptr, const std::string& circuit = "back_and_forth") {
   wheelchair_sim::SimulationSetup::Options so;
   so.world = world;
-  so.circuit = "back_and_forth";
+  so.circuit = circuit;
   so.noise = "thesis";
   so.seed = sim_seed;
   wheelchair_sim::SimulationSetup setup(so);
@@ -79,6 +85,7 @@ RunResult run(const SlamConfig& config, const std::string& world = "small_room",
   r.integrated_stamps = feeder.stamps;
   // Odometry, and so the SLAM map frame, starts at zero at the start pose.
   const Pose2D start_inverse = setup.start().inverse();
+  for (const auto& o : feeder.online) r.online.push_back({o.first, start_inverse * o.second});
   double sum = 0.0;
   std::size_t n = 0;
   for (const auto& p : r.trajectory) {
@@ -99,6 +106,17 @@ RunResult run(const SlamConfig& config, const std::string& world = "small_room",
   r.cost = slam.cost();
   r.stats = slam.stats();
   return r;
+}
+
+// A drive like the explorer's: a full turn on the spot (0.3 rad/s), then
+// straight legs (0.4 m/s) and quarter turns. Returns the circuit file.
+std::string explorerDrive() {
+  const std::string file = testing::TempDir() + "/pf_explorer_drive.yaml";
+  std::ofstream(file) << "type: cmd_vel_replay\nhold_last: 1.0\ncommands:\n"
+                         "  - [0.0, 0.0, 0.3]\n  - [21.0, 0.4, 0.0]\n  - [31.0, 0.0, 0.3]\n"
+                         "  - [36.2, 0.4, 0.0]\n  - [42.2, 0.0, -0.3]\n  - [47.4, 0.4, 0.0]\n"
+                         "  - [55.4, 0.0, 0.0]\n";
+  return file;
 }
 
 }  // namespace
@@ -154,6 +172,37 @@ TEST(ParticleFilterSlam, MapsTheSmallRoomWhereOdometryDrifts) {
             << r.cost.memory_bytes / 1e6 << " MB\n";
 }
 
+// Issue 6: how the explorer drives (a full turn on the spot, then straight
+// legs and quarter turns) under the thesis odometry, whose 25 % scale error
+// puts the odometry prediction about 0.17 m / 0.08 rad off at every
+// integration, outside the matcher's basin. The particles' matches must
+// still land (from the tracked increment), so that the reported pose, the
+// best particle's, stays on the truth instead of jumping between the modes
+// of particles scattered by failed matches.
+TEST(ParticleFilterSlam, ReportedPoseFollowsTurnsOnTheSpotDespiteTheOdometryScaleError) {
+  const RunResult r = run(pfConfig(), "small_room", 1, nullptr, explorerDrive());
+  ASSERT_GT(r.online.size(), 30u);
+  EXPECT_GT(r.odometry_error, 0.5);
+  double worst = 0.0, worst_heading = 0.0, worst_jump = 0.0;
+  for (std::size_t k = 0; k < r.online.size(); ++k) {
+    const Pose2D& p = r.online[k].first;
+    const Pose2D& t = r.online[k].second;
+    worst = std::max(worst, std::hypot(p.x - t.x, p.y - t.y));
+    worst_heading = std::max(worst_heading, std::fabs(wheelchair_hw::normalizeAngle(p.theta - t.theta)));
+    if (k == 0) continue;
+    // The reported motion between integrations against the true one: a
+    // switch to a particle in another mode shows as a jump.
+    const Pose2D reported = r.online[k - 1].first.between(p), truly = r.online[k - 1].second.between(t);
+    worst_jump = std::max(worst_jump, std::hypot(reported.x - truly.x, reported.y - truly.y));
+  }
+  std::cout << "explorer-like drive: reported pose error max " << worst << " m, heading " << worst_heading
+            << " rad, jump max " << worst_jump << " m over " << r.online.size() << " integrations; odometry end error "
+            << r.odometry_error << " m\n";
+  EXPECT_LT(worst, 0.15);
+  EXPECT_LT(worst_heading, 0.05);
+  EXPECT_LT(worst_jump, 0.1);
+}
+
 TEST(ParticleFilterSlam, TrajectoryIsTheBestParticlesPath) {
   std::vector<std::vector<Pose2D>> best_paths;
   std::vector<double> stamps;
@@ -207,6 +256,10 @@ TEST(ParticleFilterSlam, ResamplesOnlyWhenNeffFallsBelowTheThreshold) {
   for (double threshold : {0.0, 0.5, 1.0}) {
     SlamConfig c = pfConfig(20);
     c.params["resample_threshold"] = threshold;
+    // Weights peaked enough for Neff to fall now and then: the particles'
+    // matches agree to millimetres here, and at the default weighting Neff
+    // stays above 19.9 of 20.
+    c.params["likelihood_beams"] = 100.0;
     int updates = 0, resampled = 0, below = 0;
     run(c, "small_room", 1, [&](const ParticleFilterSlam& s, double) {
       const ParticleFilterSlam::UpdateInfo& u = s.lastUpdate();
@@ -280,9 +333,11 @@ TEST(ParticleFilterSlam, DistinctParticlesShareTheTilesNoScanChanged) {
       memory_all += p.map.memoryBytes();
     }
     memory_one = s.particles()[0].map.occupancy().grid().tileCount() * sizeof(TileGrid<float>::Tile);
-  });
+  }, explorerDrive());
   ASSERT_GT(tiles, 0u);
-  // Eight scans along one corridor rewrite most tiles near the chair but not all.
+  // Eight scans turning on the spot rewrite most tiles but not the ones the
+  // front LiDAR has not faced yet (unsaturated cells of a shared tile are
+  // written only where a scan reaches).
   EXPECT_GT(shared, 0u);
   EXPECT_GT(memory_one, 0u);
   EXPECT_LT(memory_all, 20 * 3 * memory_one);  // three grids per map, shared tiles counted once

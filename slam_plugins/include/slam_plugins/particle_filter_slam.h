@@ -23,7 +23,13 @@ namespace slam_plugins {
 //      the distance and the angle travelled,
 //   2. refines the drawn pose by matching the scan against its own map
 //      (robust Levenberg-Marquardt on the distance field): the scan-matched
-//      proposal; a poor match keeps the drawn pose,
+//      proposal; a poor match keeps the drawn pose. With track_scans the
+//      match has a second start: the same draw applied to the tracked
+//      increment (the scans between integrations matched one by one), and
+//      whichever start fits the particle's map better is refined. Odometry
+//      that is off by more than the matcher's basin over one integration
+//      (the simulator's 25 % scale error: 0.17 m and 0.08 rad per update)
+//      then still gets matched instead of leaving the particles scattered,
 //   3. multiplies its weight by the likelihood of the scan at that pose;
 // then the filter resamples (systematic, low variance) only when the
 // effective sample size Neff = 1 / Σ w² falls below resample_threshold × N,
@@ -96,8 +102,16 @@ class ParticleFilterSlam : public SlamBackendBase {
     // Resample when Neff < resample_threshold × particles (0: never, 1: every update).
     double resample_threshold = 0.5;
     // Match every scan between integrations against the best particle's
-    // map (false: odometry alone there).
+    // map (false: odometry alone there); their increment since the last
+    // integration is the second start of every particle's match.
     bool track_scans = true;
+    // The two starts are scored on a subset of the points; each scoring
+    // within refine_ratio of the better is refined, and the tracked one is
+    // kept only when it ends with a cost tracked_margin below odometry's:
+    // where the map cannot tell them apart (a corridor), odometry wins,
+    // since the tracker can slide there.
+    double tracked_margin = 0.05;
+    double refine_ratio = 1.3;
     // map(): "trinary" (0 / 100 / -1) or "probability" (0..100 / -1).
     std::string map_export = "trinary";
   };
@@ -164,9 +178,13 @@ class ParticleFilterSlam : public SlamBackendBase {
   void start(const PointCloud& cloud, const wheelchair_hw::Pose2D& pose);
   MotionNoise motionNoise(const wheelchair_hw::Pose2D& delta) const;
   double logLikelihood(const ScanMatcher::Result& m) const;
-  // Matches points_ to `map` from `start` (with the prior when configured);
-  // a refused match is the evaluation at `start`.
-  ScanMatcher::Result matchFrom(const LikelihoodFieldMap& map, const wheelchair_hw::Pose2D& start, bool& refused) const;
+  // Matches points_ to `map` from the better fitting of `start` and
+  // `second` (ScanMatcher's multi-start; only `start` when has_second is
+  // false), with the prior towards `start` when configured. `from` is the
+  // start refined; a refused match is the evaluation there.
+  ScanMatcher::Result matchFrom(const LikelihoodFieldMap& map, const wheelchair_hw::Pose2D& start, bool has_second,
+                                const wheelchair_hw::Pose2D& second, bool& refused,
+                                wheelchair_hw::Pose2D& from) const;
   // sample_then_match: draws, matches and weighs particle i (safe to run for
   // distinct i in parallel).
   void sampleThenMatch(std::size_t i, const wheelchair_hw::Pose2D& delta, Proposal& out);
@@ -196,6 +214,10 @@ class ParticleFilterSlam : public SlamBackendBase {
   uint64_t seed_ = 1;
   wheelchair_hw::Pose2D last_odometry_;  // at the last integration
   wheelchair_hw::Pose2D last_estimate_;  // the pose the last integration returned
+  // This update's tracked increment (last_estimate_ to the tracked
+  // prediction), the matches' second start when has_tracked_.
+  wheelchair_hw::Pose2D tracked_delta_;
+  bool has_tracked_ = false;
   std::vector<wheelchair_hw::Point2D> points_;  // the matched returns of the current cloud
   std::vector<Proposal> proposals_;
   std::vector<std::size_t> flips_;  // per insert group, scratch
