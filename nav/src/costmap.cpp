@@ -230,6 +230,34 @@ void Costmap::clearScans() {
   refresh();
 }
 
+int Costmap::clearFootprint(const Pose2D& pose) {
+  if (!std::isfinite(pose.x) || !std::isfinite(pose.y) || !std::isfinite(pose.theta)) return 0;
+  const double reach = circumscribed_radius_;
+  int cx0, cy0, cx1, cy1;
+  if (!worldToCell(std::max(pose.x - reach, origin_x_), std::max(pose.y - reach, origin_y_), cx0, cy0)) return 0;
+  const double top_x = std::min(pose.x + reach, origin_x_ + (width_ - 0.5) * resolution_);
+  const double top_y = std::min(pose.y + reach, origin_y_ + (height_ - 0.5) * resolution_);
+  if (!worldToCell(top_x, top_y, cx1, cy1)) return 0;
+  const double c = std::cos(pose.theta), s = std::sin(pose.theta);
+  int changed = 0;
+  for (int cy = cy0; cy <= cy1; ++cy) {
+    for (int cx = cx0; cx <= cx1; ++cx) {
+      const std::size_t i = index(cx, cy);
+      if (cellClass(map_[i], live_[i]) == 0) continue;
+      double x, y;
+      cellToWorld(cx, cy, x, y);
+      const double dx = x - pose.x, dy = y - pose.y;
+      if (!options_.footprint.contains(c * dx + s * dy, -s * dx + c * dy)) continue;
+      map_[i] = wheelchair_hw::OccupancyGrid::kFree;
+      live_[i] = 0;
+      pending_.add(cx, cy);
+      ++changed;
+    }
+  }
+  refresh();
+  return changed;
+}
+
 void Costmap::markPoints(const std::vector<Point2D>& points) {
   int cx, cy;
   for (const Point2D& p : points) {

@@ -32,27 +32,4 @@ OccupancyGrid padToInclude(const OccupancyGrid& map, double x, double y, double 
   return out;
 }
 
-bool clearUnknownUnderFootprint(OccupancyGrid& map, const wheelchair_hw::Polygon& footprint,
-                                const wheelchair_hw::Pose2D& pose) {
-  const double res = map.resolution();
-  const double reach = footprint.radiusAbout(0.0, 0.0);
-  const int cx0 = std::max(0, static_cast<int>(std::floor((pose.x - reach - map.originX()) / res)));
-  const int cy0 = std::max(0, static_cast<int>(std::floor((pose.y - reach - map.originY()) / res)));
-  const int cx1 = std::min(map.width() - 1, static_cast<int>(std::floor((pose.x + reach - map.originX()) / res)));
-  const int cy1 = std::min(map.height() - 1, static_cast<int>(std::floor((pose.y + reach - map.originY()) / res)));
-  const double c = std::cos(pose.theta), s = std::sin(pose.theta);
-  bool changed = false;
-  for (int cy = cy0; cy <= cy1; ++cy) {
-    for (int cx = cx0; cx <= cx1; ++cx) {
-      if (map.at(cx, cy) != OccupancyGrid::kUnknown) continue;
-      // The cell's centre in base_link.
-      const double dx = map.originX() + (cx + 0.5) * res - pose.x, dy = map.originY() + (cy + 0.5) * res - pose.y;
-      if (!footprint.contains(c * dx + s * dy, -s * dx + c * dy)) continue;
-      map.set(cx, cy, OccupancyGrid::kFree);
-      changed = true;
-    }
-  }
-  return changed;
-}
-
 }  // namespace wheelchair_nav

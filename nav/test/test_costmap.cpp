@@ -236,6 +236,41 @@ TEST(Costmap, ACostGridRebuildsTheSameCostmap) {
   EXPECT_GT(unknown, 1000u);
 }
 
+TEST(Costmap, CellsUnderTheFootprintAreClearedAndTheMapPutsThemBack) {
+  OccupancyGrid g = freeGrid(100, 100);
+  fillRect(g, 0, 60, 99, 99, OccupancyGrid::kUnknown);  // unknown from y = 3 m
+  g.set(50, 52, OccupancyGrid::kOccupied);               // a map error under the chair
+  Costmap cm(g);
+  // The chair at (2.5, 2.9) facing +y: its footprint reaches into the unknown part.
+  const wheelchair_hw::Pose2D pose{2.5, 2.9, M_PI / 2};
+  cm.markPoints({{2.45, 2.75}});  // a scan mark under it as well
+  ASSERT_TRUE(cm.footprintInCollision(pose));
+  const int cleared = cm.clearFootprint(pose);
+  EXPECT_GT(cleared, 2);
+  EXPECT_FALSE(cm.footprintInCollision(pose));
+  int inside = 0;
+  const wheelchair_hw::Polygon& fp = cm.options().footprint;
+  for (int cy = 0; cy < 100; ++cy) {
+    for (int cx = 0; cx < 100; ++cx) {
+      double x, y;
+      cm.cellToWorld(cx, cy, x, y);
+      // In base_link, facing +y: x_b = y - 2.9, y_b = -(x - 2.5).
+      if (!fp.contains(y - pose.y, -(x - pose.x))) continue;
+      ++inside;
+      ASSERT_NE(cm.cost(cx, cy), Costmap::kLethal) << cx << "," << cy;
+      ASSERT_NE(cm.cost(cx, cy), Costmap::kUnknown) << cx << "," << cy;
+    }
+  }
+  EXPECT_GT(inside, 200);
+  EXPECT_EQ(cm.cost(50, 80), Costmap::kUnknown);  // beyond the footprint: as it was
+  EXPECT_EQ(cm.clearFootprint(pose), 0);          // nothing left to clear
+  // The next map still has the error: it is back until cleared again.
+  cm.setMap(g);
+  EXPECT_EQ(cm.cost(50, 52), Costmap::kLethal);
+  EXPECT_EQ(cm.clearFootprint({std::nan(""), 0.0, 0.0}), 0);
+  EXPECT_EQ(cm.clearFootprint({-50.0, -50.0, 0.0}), 0);  // off the map
+}
+
 TEST(Costmap, UnknownCanBeLethal) {
   Costmap::Options o;
   o.unknown_as = Costmap::UnknownAs::kLethal;

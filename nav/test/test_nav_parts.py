@@ -86,10 +86,13 @@ class TestNavParts(unittest.TestCase):
         rospy.wait_for_service("/global_planner/make_plan", timeout=60.0)
         cls.make_plan = rospy.ServiceProxy("/global_planner/make_plan", GetPlan)
 
-        def walls_and_floor():
+        def walls_floor_and_chair():
+            # The Costmap nodelet grows the map round the chair once tf has its pose.
             g = cls.costmap.get()
-            return g is not None and g.data.count(100) > 200 and g.data.count(0) > 2000
-        wait_for(walls_and_floor, 120.0, "a /costmap with walls and free floor")
+            return (g is not None and g.data.count(100) > 200 and g.data.count(0) > 2000
+                    and cell_value(g, 0.0, 0.0) is not None)
+        wait_for(walls_floor_and_chair, 120.0, "a /costmap with walls, free floor and the chair's start")
+        time.sleep(0.5)  # the planner and the controller have it too
 
     def test_1_costmap_has_walls_inflation_and_floor(self):
         g = self.costmap.get()

@@ -70,6 +70,12 @@ class Costmap {
 
   // Live layer. Non-finite and off-map points are ignored.
   void clearScans();
+  // Cells whose centres lie under the footprint at `pose` become free, map
+  // and scan marks alike: the chair stands there, so a lethal or unknown cell
+  // under it is a map or scan error (costmap_2d's footprint clearing). A chair
+  // "in collision" with such cells could neither move nor turn. Lasts until a
+  // setMap() with the cell still occupied. Returns how many changed.
+  int clearFootprint(const wheelchair_hw::Pose2D& pose);
   void markPoints(const std::vector<wheelchair_hw::Point2D>& points);
   // Clears along every beam (from origin to its end, the hit cell excluded),
   // then marks the hits. Throws std::invalid_argument for a non-finite origin.

@@ -154,6 +154,7 @@ ExplorationRun::Result ExplorationRun::run() const {
       if (have_scan[i]) observations.push_back(Costmap::observationFromScan(pose, last_scans[i]));
     }
     costmap->replaceObservations(observations);
+    costmap->clearFootprint(pose);  // the chair stands there
 
     const Navigator::State before = navigator.state();
     const Explorer::Decision d = explorer.update(map, *costmap, pose, t, has_goal ? before : Navigator::State::kIdle);

@@ -10,7 +10,7 @@
 // Parameters  ~global_frame (map), ~base_frame (base_link), ~publish_frequency
 //             (5 Hz), ~scan_topics ([laser/scan])
 // The map is grown round the chair, as MoveBase does, so that a forward
-// LiDAR's map still has the chair on it, and unknown cells under the chair's
+// LiDAR's map still has the chair on it, and the cells under the chair's
 // footprint count as free (it stands there).
 #include <nav_msgs/OccupancyGrid.h>
 #include <nodelet/nodelet.h>
@@ -120,18 +120,15 @@ void CostmapNodelet::onTimer(const ros::TimerEvent&) {
   if (!costmap_) return;
   Pose2D pose;
   double stamp = 0.0;
-  if (lookupPose2D(*tf_, global_frame_, base_frame_, pose, stamp)) {
-    bool changed = false;
-    if (!holdsWithMargin(map_, pose.x, pose.y, 2.0)) {
-      map_ = padToInclude(map_, pose.x, pose.y, 2.0);
-      changed = true;
-    }
-    changed = clearUnknownUnderFootprint(map_, costmap_->options().footprint, pose) || changed;
-    if (changed) costmap_->setMap(map_);
+  const bool have_pose = lookupPose2D(*tf_, global_frame_, base_frame_, pose, stamp);
+  if (have_pose && !holdsWithMargin(map_, pose.x, pose.y, 2.0)) {
+    map_ = padToInclude(map_, pose.x, pose.y, 2.0);
+    costmap_->setMap(map_);
   }
   std::vector<Costmap::Observation> obs;
   for (const auto& kv : observations_) obs.push_back(kv.second);
   costmap_->replaceObservations(obs);
+  if (have_pose) costmap_->clearFootprint(pose);  // the chair stands there
   costmap_pub_.publish(wheelchair_hw::toOccupancyGridMsg(costmap_->toOccupancyGrid(), ros::Time::now(), global_frame_));
 }
 

@@ -14,7 +14,7 @@
 //             ~allow_unknown (false: plan through known free space only; true for
 //             exploration, whose goals lie at the edge of the map), ~stale_pose (0.5 s)
 // A pose older than ~stale_pose (tf) stops the chair; no map yet: no motion.
-// Unknown cells under the chair's footprint count as free (it stands there).
+// Cells under the chair's footprint count as free (it stands there).
 #include <actionlib/server/simple_action_server.h>
 #include <geometry_msgs/PoseStamped.h>
 #include <geometry_msgs/Twist.h>
@@ -335,14 +335,12 @@ void MoveBaseNodelet::onTimer(const ros::TimerEvent&) {
   }
   // The chair off the map's edge (the map came before tf, or has not grown
   // since): grow it, so that the planners have the chair on it.
-  // Unknown cells under the chair are free: it stands there.
   const double margin = 2.0;
-  bool grown = false;
   if (!holdsWithMargin(map_, pose.x, pose.y, margin)) {
     map_ = padToInclude(map_, pose.x, pose.y, margin);
-    grown = true;
+    costmap_->setMap(map_);
   }
-  if (clearUnknownUnderFootprint(map_, costmap_->options().footprint, pose) || grown) costmap_->setMap(map_);
+  costmap_->clearFootprint(pose);  // the chair stands there
   if (!has_goal_) {
     if (moving_) cmd_pub_.publish(geometry_msgs::Twist());
     moving_ = false;
