@@ -64,9 +64,10 @@ class FakeRplidar {
     bool health_error = false;  // until a RESET
     int typical_mode = 2;       // 0 standard, 1 express, 2 ultra (boost), 3 dense
     // Called (on the fake's thread) right after the write that lets a decoder
-    // close a revolution, with Clock's time in seconds: the one holding the
-    // first sample of the next revolution (standard nodes), or the capsule
-    // after it (capsules are decoded with the next capsule's start angle).
+    // close a revolution (the one holding the first sample of the next
+    // revolution for standard nodes, or the capsule after it: capsules are
+    // decoded with the next capsule's start angle), with Clock's time in
+    // seconds taken just before that write.
     std::function<void(double)> on_revolution_closed;
   };
 
@@ -243,10 +244,11 @@ class FakeRplidar {
       sent_samples_ += m;
     }
     if (!out.empty() && !mute_) {
+      // Stamped before the write: the reader may publish the scan before
+      // send() returns here (a latency measured from it errs long, by the write).
+      const double written = std::chrono::duration<double>(Clock::now().time_since_epoch()).count();
       send(out);
-      if (closes_revolution && o_.on_revolution_closed) {
-        o_.on_revolution_closed(std::chrono::duration<double>(Clock::now().time_since_epoch()).count());
-      }
+      if (closes_revolution && o_.on_revolution_closed) o_.on_revolution_closed(written);
     }
   }
 
