@@ -25,7 +25,8 @@ GraphSlam::Options GraphSlam::readOptions(const SlamConfig& config) {
                "max_points", "track_scans", "min_inlier_fraction", "max_correction", "max_rotation_correction",
                "prior_sigma_xy", "prior_sigma_theta", "local_search", "local_search_trigger",
                "local_search_linear_window", "local_search_angular_window", "local_search_linear_step",
-               "local_search_angular_step", "local_search_sigma", "local_search_point_spacing", "loop_closure", "loop_max_distance", "loop_linear_window",
+               "local_search_angular_step", "local_search_sigma", "local_search_point_spacing",
+               "stationary_tolerance", "loop_closure", "loop_max_distance", "loop_linear_window",
                "loop_angular_window", "loop_angular_step", "loop_step_range", "loop_min_score", "loop_score_sigma",
                "loop_levels", "loop_sampling", "loop_point_spacing", "loop_max_points", "loop_min_inlier_fraction",
                "loop_max_refinement", "loop_grid_cache", "loop_track_nodes",
@@ -46,6 +47,7 @@ GraphSlam::Options GraphSlam::readOptions(const SlamConfig& config) {
   o.local_search_angular_step = r.number("local_search_angular_step", o.local_search_angular_step);
   o.local_search_sigma = r.number("local_search_sigma", o.local_search_sigma);
   o.local_search_point_spacing = r.number("local_search_point_spacing", o.local_search_point_spacing);
+  o.stationary_tolerance = r.number("stationary_tolerance", o.stationary_tolerance);
   o.loop_closure = r.boolean("loop_closure", o.loop_closure);
   o.loop_max_distance = r.number("loop_max_distance", o.loop_max_distance);
   o.loop_linear_window = r.number("loop_linear_window", o.loop_linear_window);
@@ -86,6 +88,7 @@ GraphSlam::Options GraphSlam::readOptions(const SlamConfig& config) {
     r.fail("local_search", "must be off, fallback or always");
   }
   if (!(o.local_search_trigger >= 0.0 && o.local_search_trigger <= 1.0)) r.fail("local_search_trigger", "must be in [0, 1]");
+  if (!(o.stationary_tolerance >= 0.0)) r.fail("stationary_tolerance", "must be >= 0");
   if (!(o.local_search_linear_window >= 0.0)) r.fail("local_search_linear_window", "must be >= 0");
   if (!(o.local_search_angular_window >= 0.0 && o.local_search_angular_window <= M_PI)) {
     r.fail("local_search_angular_window", "must be in [0, pi]");
@@ -194,7 +197,13 @@ Pose2D GraphSlam::predictLocal(const Pose2D& predicted, const Pose2D& odometry) 
   return options().use_odometry ? last_local_ * last_odometry_.between(odometry) : last_local_;
 }
 
-Pose2D GraphSlam::matchLocal(const PointCloud& cloud, const Pose2D& predicted) {
+bool GraphSlam::standingStill(const Pose2D& odometry) const {
+  if (!started_ || !options().use_odometry) return false;
+  const Pose2D step = last_odometry_.between(odometry);
+  return std::hypot(step.x, step.y) < 1e-6 && std::fabs(step.theta) < 1e-6;
+}
+
+Pose2D GraphSlam::matchLocal(const PointCloud& cloud, const Pose2D& predicted, bool standing_still) {
   if (active_.empty()) return predicted;
   const Submap& target = *submaps_[active_.front()].submap;
   if (target.map().empty()) return predicted;
@@ -223,8 +232,13 @@ Pose2D GraphSlam::matchLocal(const PointCloud& cloud, const Pose2D& predicted) {
   };
   ScanMatcher::Result best = refine(predicted, predicted);
   bool best_ok = plausible(best, predicted);
-  const bool search = o.local_search == "always" ||
-                      (o.local_search == "fallback" && (!best_ok || best.inlier_fraction < o.local_search_trigger));
+  bool search = o.local_search == "always" ||
+                (o.local_search == "fallback" && (!best_ok || best.inlier_fraction < o.local_search_trigger));
+  if (search && o.local_search == "fallback" && o.stationary_tolerance > 0.0 && standing_still && best_ok &&
+      std::hypot(best.pose.x - predicted.x, best.pose.y - predicted.y) <= o.stationary_tolerance &&
+      std::fabs(wheelchair_hw::normalizeAngle(best.pose.theta - predicted.theta)) <= o.stationary_tolerance) {
+    search = false;
+  }
   if (search) {
     // Hypotheses: the odometry prediction, constant velocity, no motion.
     std::vector<Pose2D> guesses{predicted};
@@ -287,14 +301,14 @@ void GraphSlam::addSubmap(const Pose2D& local_anchor) {
 
 Pose2D GraphSlam::track(const PointCloud& cloud, const Pose2D& predicted, const Pose2D& odometry) {
   Pose2D local = predictLocal(predicted, odometry);
-  if (g_options_.track_scans) local = matchLocal(cloud, local);
+  if (g_options_.track_scans) local = matchLocal(cloud, local, standingStill(odometry));
   advance(local, odometry, cloud.stamp);
   return local_to_global_ * local;
 }
 
 Pose2D GraphSlam::integrate(const PointCloud& cloud, const Pose2D& predicted, const Pose2D& odometry) {
   const Options& o = g_options_;
-  const Pose2D local = matchLocal(cloud, predictLocal(predicted, odometry));
+  const Pose2D local = matchLocal(cloud, predictLocal(predicted, odometry), standingStill(odometry));
   advance(local, odometry, cloud.stamp);
 
   if (active_.empty()) addSubmap(local);

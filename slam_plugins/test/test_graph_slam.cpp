@@ -213,3 +213,52 @@ TEST(GraphSlam, IsDeterministic) {
   }
   EXPECT_EQ(a.map.cells(), b.map.cells());
 }
+
+// A chair that stops: its scans keep coming with the same odometry. The
+// fallback search (made to fire on every scan here: a third of the beams see
+// something that is not on the map) is skipped while the match stays where the
+// chair stands.
+TEST(GraphSlam, AParkedChairsScansAreNotSearchedOneByOne) {
+  const char* const kShort =
+      "type: waypoints\nname: short\nclosed: false\nloops: 1\nwaypoints: [[1.6, 0.1], [3.6, 0.15], [5.6, 0.4]]\n";
+  const std::string circuit = writeCircuit(kShort);
+  for (double tolerance : {0.0, 0.01}) {
+    wheelchair_sim::SimulationSetup::Options so;
+    so.world = "intel";
+    so.circuit = circuit;
+    so.noise = "thesis";
+    wheelchair_sim::SimulationSetup setup(so);
+    SlamConfig c = graphConfig();
+    c.params["stationary_tolerance"] = tolerance;
+    GraphSlam slam;
+    slam.configure(c);
+    struct Last : Feeder {
+      using Feeder::Feeder;
+      void onScan(const wheelchair_sim::Simulation& sim, const wheelchair_hw::Scan& scan) override {
+        Feeder::onScan(sim, scan);
+        last = scan;
+        odometry = sim.odometry();
+      }
+      wheelchair_hw::Scan last;
+      Pose2D odometry;
+    } feeder(slam);
+    wheelchair_sim::CircuitRunner::run(setup.simulation(), *setup.circuit(), &feeder);
+    const uint64_t before = slam.stats().local_searches;
+    const Pose2D parked = slam.pose();
+    wheelchair_hw::Scan scan = feeder.last;
+    // Something in view that is not on the map (every third beam at half its
+    // range): the match's inlier fraction stays below local_search_trigger.
+    for (std::size_t i = 0; i < scan.ranges.size(); i += 3) scan.ranges[i] *= 0.5f;
+    for (int k = 1; k <= 100; ++k) {
+      scan.stamp = feeder.last.stamp + 0.1 * k;
+      slam.addScan(scan, feeder.odometry);
+    }
+    const uint64_t searches = slam.stats().local_searches - before;
+    EXPECT_LT(std::hypot(slam.pose().x - parked.x, slam.pose().y - parked.y), 0.01);
+    if (tolerance == 0.0) {
+      EXPECT_GE(searches, 90u);  // one per scan
+    } else {
+      EXPECT_LE(searches, 5u);
+    }
+  }
+}

@@ -77,6 +77,12 @@ class GraphSlam : public SlamBackendBase {
     double local_search_angular_step = 0.01;   // rad
     double local_search_sigma = 0.05;          // m
     double local_search_point_spacing = 0.15;  // m, thinning of the scan for the search
+    // Standing still (the odometry shows no motion since the last scan), a
+    // match that stays within this of the last pose (m, and rad) is kept
+    // without the fallback search: the search's guesses are all the last pose
+    // then, and a search per scan of a parked chair found the same pose again
+    // and again (15x the cost of a moving chair's scans). 0: search as usual.
+    double stationary_tolerance = 0.01;
 
     // Loop closure.
     bool loop_closure = true;
@@ -179,7 +185,9 @@ class GraphSlam : public SlamBackendBase {
   // match from the prediction is poor, correlative searches round the
   // prediction, a constant-velocity guess and the last pose (odometry can
   // stall and then jump) seed further matches; the lowest-cost plausible one wins.
-  wheelchair_hw::Pose2D matchLocal(const PointCloud& cloud, const wheelchair_hw::Pose2D& predicted);
+  // standing_still: no odometry motion since the previous scan.
+  wheelchair_hw::Pose2D matchLocal(const PointCloud& cloud, const wheelchair_hw::Pose2D& predicted, bool standing_still);
+  bool standingStill(const wheelchair_hw::Pose2D& odometry) const;
   // Local SLAM moved on to `local` at `stamp`.
   void advance(const wheelchair_hw::Pose2D& local, const wheelchair_hw::Pose2D& odometry, double stamp);
   void addSubmap(const wheelchair_hw::Pose2D& local_anchor);
