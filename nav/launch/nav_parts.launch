@@ -11,6 +11,7 @@
   <arg name="scan_topics" default="[laser/scan]"/>
   <arg name="manager" default="nav_manager"/>
   <arg name="start_manager" default="true"/>        <!-- false: load into an existing manager -->
+  <arg name="controller_costmap" default="costmap"/> <!-- the costmap topic the controller checks its arcs on -->
 
   <node if="$(arg start_manager)" pkg="nodelet" type="nodelet" name="$(arg manager)" args="manager" output="screen"/>
   <node pkg="nodelet" type="nodelet" name="costmap" args="load wheelchair_nav/Costmap $(arg manager)" output="screen">
@@ -22,5 +23,7 @@
     <param name="allow_unknown" value="$(arg allow_unknown)"/>
   </node>
   <node pkg="nodelet" type="nodelet" name="controller" args="load wheelchair_nav/Controller $(arg manager)"
-        output="screen"/>
+        output="screen">
+    <remap from="costmap" to="$(arg controller_costmap)"/>
+  </node>
 </launch>

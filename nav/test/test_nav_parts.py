@@ -5,7 +5,8 @@ the Costmap nodelet's /costmap has the walls, inflated, and the free floor;
 the GlobalPlanner's ~make_plan plans from the chair to a free goal and gives
 an empty plan with a reason for a goal in a wall; a ~goal makes a /plan that
 the Controller follows until the simulator's ground truth is at the goal; an
-empty plan stops the chair at once.
+empty plan stops the chair at once; so does a costmap that stops coming (the
+test relays it to the controller).
 The small room is 20 x 8 m round the world's origin; the map frame starts at
 the chair's start pose (-6, 0, 0) in the world."""
 import math
@@ -82,6 +83,12 @@ class TestNavParts(unittest.TestCase):
         cls.planner_status = Latest("/global_planner/status", String)
         cls.controller_status = Latest("/controller/status", String)
         cls.goal_pub = rospy.Publisher("/global_planner/goal", PoseStamped, queue_size=1, latch=True)
+        cls.relay_on = threading.Event()
+        cls.relay_on.set()
+        cls.relay_pub = rospy.Publisher("/costmap_relay", OccupancyGrid, queue_size=1)
+        cls.relay_sub = rospy.Subscriber(
+            "/costmap", OccupancyGrid, lambda m: cls.relay_pub.publish(m) if cls.relay_on.is_set() else None,
+            queue_size=1)
         cls.plan_pub = rospy.Publisher("/plan", Path, queue_size=1)
         rospy.wait_for_service("/global_planner/make_plan", timeout=60.0)
         cls.make_plan = rospy.ServiceProxy("/global_planner/make_plan", GetPlan)
@@ -121,8 +128,9 @@ class TestNavParts(unittest.TestCase):
                             % (p.pose.position.x, p.pose.position.y))
         wall = self.make_plan(start=start, goal=pose_stamped(16.05, 0.0), tolerance=0.0)
         self.assertEqual(len(wall.plan.poses), 0)
-        status = wait_for(lambda: self.planner_status.get(), 5.0, "~status")
-        self.assertTrue(status.data.startswith("failed: ") and len(status.data) > len("failed: "), status.data)
+        status = wait_for(lambda: self.planner_status.get() if self.planner_status.get().data.startswith("failed: ")
+                          else None, 5.0, "~status to say why (statuses: %s)" % self.planner_status.history)
+        self.assertGreater(len(status.data), len("failed: "), status.data)
         other_frame = self.make_plan(start=start, goal=pose_stamped(3.0, 0.5, frame="odom"), tolerance=0.0)
         self.assertEqual(len(other_frame.plan.poses), 0)
 
@@ -152,6 +160,23 @@ class TestNavParts(unittest.TestCase):
         time.sleep(0.3)
         cmd = self.cmd.get()
         self.assertEqual((cmd.linear.x, cmd.angular.z), (0.0, 0.0))
+
+    def test_5_a_stale_costmap_stops_the_chair(self):
+        self.goal_pub.publish(pose_stamped(3.0, -1.0))
+        wait_for(lambda: self.cmd.get() is not None and abs(self.cmd.get().linear.x) + abs(self.cmd.get().angular.z) > 0.01,
+                 30.0, "the chair to move towards the new goal")
+        self.relay_on.clear()
+        try:
+            wait_for(lambda: self.controller_status.get().data == "stopped: costmap is stale", 20.0,
+                     "the controller to stop (statuses: %s)" % self.controller_status.history)
+            time.sleep(0.3)
+            cmd = self.cmd.get()
+            self.assertEqual((cmd.linear.x, cmd.angular.z), (0.0, 0.0))
+        finally:
+            self.relay_on.set()
+        # The costmap back: it goes on.
+        wait_for(lambda: self.controller_status.get().data in ("following", "rotating to the goal", "goal reached"),
+                 20.0, "the controller to go on (statuses: %s)" % self.controller_status.history)
 
 
 if __name__ == "__main__":

@@ -11,6 +11,8 @@
 //             (std_msgs/String, latched): following, rotating to the goal, goal
 //             reached, blocked: reason, stopped: reason
 // Parameters  ~controller_frequency (10 Hz), ~stale_pose (0.5 s),
+//             ~stale_costmap (1.0 s: an older costmap, whose live scans no longer
+//             show what is in front, stops the chair; 0: no check),
 //             ~global_frame (map), ~base_frame (base_link)
 #include <geometry_msgs/Twist.h>
 #include <nav_msgs/OccupancyGrid.h>
@@ -58,6 +60,8 @@ class ControllerNodelet : public nodelet::Nodelet {
   std::string global_frame_ = "map", base_frame_ = "base_link";
   double period_s_ = 0.1;
   double stale_pose_s_ = 0.5;
+  double stale_costmap_s_ = 1.0;
+  double costmap_received_ = -1.0;  // ROS time the last costmap came
   std::string last_status_;
   std::unique_ptr<tf2_ros::Buffer> tf_;
   std::unique_ptr<tf2_ros::TransformListener> tf_listener_;
@@ -72,6 +76,7 @@ void ControllerNodelet::onInit() {
   global_frame_ = pnh.param<std::string>("global_frame", global_frame_);
   base_frame_ = pnh.param<std::string>("base_frame", base_frame_);
   stale_pose_s_ = pnh.param("stale_pose", stale_pose_s_);
+  stale_costmap_s_ = pnh.param("stale_costmap", stale_costmap_s_);
   const double rate = pnh.param("controller_frequency", 10.0);
   if (!(rate > 0.0 && rate <= 100.0)) {
     NODELET_ERROR("Controller: ~controller_frequency must be in (0, 100] Hz; using 10");
@@ -128,7 +133,11 @@ void ControllerNodelet::onPlan(const nav_msgs::Path::ConstPtr& msg) {
 void ControllerNodelet::onCostmap(const nav_msgs::OccupancyGrid::ConstPtr& msg) {
   std::lock_guard<std::mutex> lock(mutex_);
   std::string error;
-  if (!costmap_.update(*msg, error)) NODELET_WARN_THROTTLE(5.0, "Controller: costmap dropped: %s", error.c_str());
+  if (!costmap_.update(*msg, error)) {
+    NODELET_WARN_THROTTLE(5.0, "Controller: costmap dropped: %s", error.c_str());
+    return;
+  }
+  costmap_received_ = ros::Time::now().toSec();
 }
 
 void ControllerNodelet::onTimer(const ros::TimerEvent&) {
@@ -147,6 +156,10 @@ void ControllerNodelet::onTimer(const ros::TimerEvent&) {
   }
   if (!costmap_.get()) {
     stop("stopped: no costmap yet");
+    return;
+  }
+  if (stale_costmap_s_ > 0.0 && now - costmap_received_ > stale_costmap_s_) {
+    stop("stopped: costmap is stale");
     return;
   }
   const PurePursuitController::Output out = controller_->compute(pose, last_command_, period_s_, costmap_.get());

@@ -13,7 +13,9 @@
 //             (base_link), ~controller_frequency (10 Hz), ~scan_topics ([laser/scan]),
 //             ~allow_unknown (false: plan through known free space only; true for
 //             exploration, whose goals lie at the edge of the map), ~stale_pose (0.5 s)
-// A pose older than ~stale_pose (tf) stops the chair; no map yet: no motion.
+// A pose older than ~stale_pose (tf) stops the chair; so do scans older than
+// ~stale_scans (1.0 s; 0: no check), which no longer show what is in front;
+// no map yet: no motion. The goal stays: the chair goes on when they return.
 // Cells under the chair's footprint count as free (it stands there).
 #include <actionlib/server/simple_action_server.h>
 #include <geometry_msgs/PoseStamped.h>
@@ -86,6 +88,8 @@ class MoveBaseNodelet : public nodelet::Nodelet {
   wheelchair_hw::VelocityCommand velocity_;
   std::string global_frame_ = "map", base_frame_ = "base_link";
   double stale_pose_s_ = 0.5;
+  double stale_scans_s_ = 1.0;
+  double last_scan_ = -1.0;  // ROS time of the newest scan taken into the costmap
   double period_s_ = 0.1;
   bool has_goal_ = false;
   bool action_goal_ = false;  // the current goal came through the action
@@ -120,6 +124,7 @@ void MoveBaseNodelet::onInit() {
   no.grid.allow_unknown = allow_unknown;
   no.planner.allow_unknown = allow_unknown;
   stale_pose_s_ = pnh.param("stale_pose", 0.5);
+  stale_scans_s_ = pnh.param("stale_scans", stale_scans_s_);
   no.stale_pose_s = stale_pose_s_;
   no.background_replans = true;  // a replan must not hold up cmd_vel
   global_frame_ = pnh.param<std::string>("global_frame", global_frame_);
@@ -213,6 +218,7 @@ void MoveBaseNodelet::onScan(const sensor_msgs::LaserScan::ConstPtr& msg) {
   Costmap::Observation o = observationFromScanMsg(*msg, wheelchair_hw::fromTransformMsg(t.transform));
   std::lock_guard<std::mutex> lock(mutex_);
   observations_[msg->header.frame_id] = std::move(o);
+  last_scan_ = ros::Time::now().toSec();
 }
 
 void MoveBaseNodelet::onOdom(const nav_msgs::Odometry::ConstPtr& msg) {
@@ -344,6 +350,12 @@ void MoveBaseNodelet::onTimer(const ros::TimerEvent&) {
   if (!has_goal_) {
     if (moving_) cmd_pub_.publish(geometry_msgs::Twist());
     moving_ = false;
+    return;
+  }
+  if (stale_scans_s_ > 0.0 && now - last_scan_ > stale_scans_s_) {
+    if (moving_) cmd_pub_.publish(geometry_msgs::Twist());
+    moving_ = false;
+    publishStatus("stopped: no scan for " + std::to_string(stale_scans_s_) + " s");
     return;
   }
   const Navigator::Output out = navigator_->update(pose, stamp, velocity_, now, period_s_, *costmap_);
