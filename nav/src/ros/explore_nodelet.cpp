@@ -164,6 +164,7 @@ void ExploreNodelet::onTimer(const ros::TimerEvent&) {
     map_ = padToInclude(map_, pose.x, pose.y, 2.0);
     costmap_->setMap(map_);
   }
+  costmap_->clearFootprint(pose);  // the chair stands there (as MoveBase's costmap has it)
   const Explorer::Decision d = explorer_->update(map_, *costmap_, pose, ros::Time::now().toSec(), goalState());
   if (d.kind == Explorer::Decision::Kind::kDone) {
     if (goal_sent_ && goalState() == Navigator::State::kFollowing) client_->cancelGoal();
