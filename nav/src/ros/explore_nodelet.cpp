@@ -29,6 +29,7 @@
 #include "wheelchair_nav/costmap.h"
 #include "wheelchair_nav/explorer.h"
 #include "wheelchair_nav/map_padding.h"
+#include "scan_observation.h"
 #include "tf_pose.h"
 
 namespace wheelchair_nav {
@@ -111,11 +112,7 @@ void ExploreNodelet::onMap(const nav_msgs::OccupancyGrid::ConstPtr& msg) {
   }
   std::lock_guard<std::mutex> lock(mutex_);  // the timer grows it to hold the chair
   try {
-    if (!costmap_) {
-      costmap_ = std::make_unique<Costmap>(grid);
-    } else {
-      costmap_->setMap(grid);
-    }
+    makeOrUpdateCostmap(costmap_, grid);
     map_ = std::move(grid);
     has_map_ = true;
   } catch (const std::exception& e) {

@@ -198,24 +198,15 @@ void MoveBaseNodelet::onMap(const nav_msgs::OccupancyGrid::ConstPtr& msg) {
   std::lock_guard<std::mutex> lock(mutex_);
   map_ = grid;
   try {
-    if (!costmap_) {
-      costmap_ = std::make_unique<Costmap>(map_);
-    } else {
-      costmap_->setMap(map_);
-    }
+    makeOrUpdateCostmap(costmap_, map_);
   } catch (const std::exception& e) {
     NODELET_WARN_THROTTLE(5.0, "MoveBase: map dropped: %s", e.what());
   }
 }
 
 void MoveBaseNodelet::onScan(const sensor_msgs::LaserScan::ConstPtr& msg) {
-  geometry_msgs::TransformStamped t;
-  try {
-    t = tf_->lookupTransform(global_frame_, msg->header.frame_id, msg->header.stamp, ros::Duration(0.05));
-  } catch (const tf2::TransformException&) {
-    return;  // not localised yet
-  }
-  Costmap::Observation o = observationFromScanMsg(*msg, wheelchair_hw::fromTransformMsg(t.transform));
+  Costmap::Observation o;
+  if (!observationFromScanMsg(*tf_, global_frame_, *msg, o)) return;  // not localised yet
   std::lock_guard<std::mutex> lock(mutex_);
   observations_[msg->header.frame_id] = std::move(o);
   last_scan_ = ros::Time::now().toSec();

@@ -1,17 +1,14 @@
 #include "received_costmap.h"
 
 #include "wheelchair_hw/ros_conversions.h"
+#include "scan_observation.h"
 
 namespace wheelchair_nav {
 
 bool ReceivedCostmap::update(const nav_msgs::OccupancyGrid& msg, std::string& error) {
   try {
     const wheelchair_hw::OccupancyGrid map = Costmap::mapFromCostGrid(wheelchair_hw::fromOccupancyGridMsg(msg));
-    if (!costmap_) {
-      costmap_ = std::make_unique<Costmap>(map);
-    } else {
-      costmap_->setMap(map);
-    }
+    makeOrUpdateCostmap(costmap_, map);
   } catch (const std::exception& e) {
     error = e.what();
     return false;

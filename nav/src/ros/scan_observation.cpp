@@ -2,6 +2,8 @@
 
 #include <cmath>
 
+#include "wheelchair_hw/ros_conversions.h"
+
 namespace wheelchair_nav {
 
 Costmap::Observation observationFromScanMsg(const sensor_msgs::LaserScan& msg, const wheelchair_hw::Pose2D& sensor) {
@@ -18,6 +20,26 @@ Costmap::Observation observationFromScanMsg(const sensor_msgs::LaserScan& msg, c
     (hit ? o.hits : o.misses).push_back({x, y});
   }
   return o;
+}
+
+bool observationFromScanMsg(const tf2_ros::Buffer& tf, const std::string& frame, const sensor_msgs::LaserScan& msg,
+                            Costmap::Observation& out) {
+  geometry_msgs::TransformStamped t;
+  try {
+    t = tf.lookupTransform(frame, msg.header.frame_id, msg.header.stamp, ros::Duration(0.05));
+  } catch (const tf2::TransformException&) {
+    return false;
+  }
+  out = observationFromScanMsg(msg, wheelchair_hw::fromTransformMsg(t.transform));
+  return true;
+}
+
+void makeOrUpdateCostmap(std::unique_ptr<Costmap>& costmap, const wheelchair_hw::OccupancyGrid& map) {
+  if (!costmap) {
+    costmap = std::make_unique<Costmap>(map);
+  } else {
+    costmap->setMap(map);
+  }
 }
 
 }  // namespace wheelchair_nav
