@@ -23,7 +23,7 @@ APT_PACKAGES := \
   libnodelet-dev libnodeletlib-dev libnodeletlib-tools pluginlib-dev \
   libtf2-ros-dev libtf2-dev libtf2-geometry-msgs-dev librostest-dev \
   librosbag-dev librosbag-storage-dev \
-  libsensor-msgs-dev libnav-msgs-dev libgeometry-msgs-dev libstd-msgs-dev libstd-srvs-dev python3-std-srvs \
+  libsensor-msgs-dev libnav-msgs-dev libgeometry-msgs-dev libstd-msgs-dev libstd-srvs-dev python3-std-srvs python3-std-msgs \
   libros-rosgraph-msgs-dev libvisualization-msgs-dev libactionlib-dev \
   libactionlib-msgs-dev libmove-base-msgs-dev libmap-msgs-dev \
   liburdfdom-dev liburdfdom-headers-dev liburdfdom-tools libeigen3-dev libyaml-cpp-dev \
