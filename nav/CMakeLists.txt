@@ -45,6 +45,9 @@ if(CATKIN_ENABLE_TESTING)
   catkin_add_gtest(test_pure_pursuit_controller test/test_pure_pursuit_controller.cpp)
   target_include_directories(test_pure_pursuit_controller PRIVATE ${wheelchair_sim_INCLUDE_DIRS})
   target_link_libraries(test_pure_pursuit_controller wheelchair_nav_core wheelchair_sim_core gtest_main)
+  catkin_add_gtest(test_lattice_planner test/test_lattice_planner.cpp)
+  target_include_directories(test_lattice_planner PRIVATE ${wheelchair_sim_INCLUDE_DIRS})
+  target_link_libraries(test_lattice_planner wheelchair_nav_core wheelchair_sim_core gtest_main)
 endif()
 # --- end of core ---
 

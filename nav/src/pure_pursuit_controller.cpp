@@ -4,6 +4,8 @@
 #include <cmath>
 #include <stdexcept>
 
+#include "wheelchair_nav/lattice_planner.h"
+
 namespace wheelchair_nav {
 
 using wheelchair_hw::Pose2D;
@@ -48,12 +50,59 @@ PurePursuitController::PurePursuitController(Options options) : options_(options
     throw std::invalid_argument("PurePursuitController: proximity_min_scale must be in (0, 1]");
   }
   if (!(o.collision_horizon_s >= 0.0)) throw std::invalid_argument("PurePursuitController: collision_horizon_s must be >= 0");
+  positive(o.spot_tolerance_m, "spot_tolerance_m");
+  positive(o.spot_yaw_tolerance, "spot_yaw_tolerance");
 }
 
 void PurePursuitController::setPath(std::vector<Pose2D> path) {
   path_ = std::move(path);
   progress_ = 0;
   rotating_to_goal_ = false;
+  spot_turns_.clear();
+  next_spot_turn_ = 0;
+  turning_ = kNotTurning;
+  auto samePlace = [](const Pose2D& a, const Pose2D& b) { return std::hypot(a.x - b.x, a.y - b.y) < 1e-6; };
+  for (std::size_t i = 0; i + 1 < path_.size(); ++i) {
+    if (!samePlace(path_[i], path_[i + 1])) continue;
+    std::size_t j = i + 1;
+    while (j + 1 < path_.size() && samePlace(path_[j], path_[j + 1])) ++j;
+    if (j + 1 < path_.size()) spot_turns_.push_back({i, j});  // a run ending at the goal is the goal's turn
+    i = j;
+  }
+}
+
+bool PurePursuitController::turnOnTheSpot(const Pose2D& pose, const VelocityCommand& current, double dt,
+                                          const Costmap* costmap, Output& out) {
+  const Options& o = options_;
+  const SpotTurn& turn = spot_turns_[next_spot_turn_];
+  while (turning_ <= turn.last &&
+         std::fabs(wheelchair_hw::normalizeAngle(path_[turning_].theta - pose.theta)) <= o.spot_yaw_tolerance) {
+    ++turning_;
+  }
+  if (turning_ > turn.last && std::fabs(current.angular) > o.max_angular_acceleration * dt + 1e-9) {
+    // Turned: stop turning before driving on (a turn carried on would swing the chair's front).
+    out.command = limitAcceleration({}, current, dt);
+    out.status = Status::kFollowing;
+    return true;
+  }
+  if (turning_ > turn.last) {
+    progress_ = turn.last;
+    ++next_spot_turn_;
+    turning_ = kNotTurning;
+    return false;
+  }
+  const double target = path_[turning_].theta;
+  const double error = wheelchair_hw::normalizeAngle(target - pose.theta);
+  if (costmap && !LatticePlanner::turnFree(*costmap, pose.x, pose.y, pose.theta, target)) {
+    out.status = Status::kBlocked;
+    out.reason = "no room to turn on the spot";
+    out.command = limitAcceleration({}, current, dt);
+    return true;
+  }
+  const double w = std::min(o.max_angular_velocity, std::sqrt(2.0 * o.max_angular_acceleration * std::fabs(error)));
+  out.command = limitAcceleration({0.0, std::copysign(w, error)}, current, dt);
+  out.status = Status::kFollowing;
+  return true;
 }
 
 void PurePursuitController::clear() { setPath({}); }
@@ -125,11 +174,15 @@ PurePursuitController::Output PurePursuitController::compute(const Pose2D& pose,
     return out;
   }
 
+  if (turning_ != kNotTurning && turnOnTheSpot(pose, current, dt, costmap, out)) return out;
+
   // Progress: the nearest path pose ahead of the last one (within a window, so
-  // a path crossing itself is not short-cut).
+  // a path crossing itself is not short-cut), not past the next turn on the spot.
+  const bool spot_ahead = next_spot_turn_ < spot_turns_.size();
+  const std::size_t spot = spot_ahead ? spot_turns_[next_spot_turn_].first : path_.size() - 1;
   std::size_t best = progress_;
   double best_d = 1e300;
-  const std::size_t window_end = std::min(path_.size(), progress_ + 200);
+  const std::size_t window_end = std::min({path_.size(), progress_ + 200, spot + 1});
   for (std::size_t i = progress_; i < window_end; ++i) {
     const double d = std::hypot(path_[i].x - pose.x, path_[i].y - pose.y);
     if (d < best_d) {
@@ -142,12 +195,22 @@ PurePursuitController::Output PurePursuitController::compute(const Pose2D& pose,
   const double speed = std::max(std::fabs(current.linear), 0.5 * o.desired_linear_velocity);
   const double lookahead = clamp(speed * o.lookahead_time_s, o.min_lookahead_m, o.max_lookahead_m);
   std::size_t target = progress_;
-  while (target + 1 < path_.size() &&
-         std::hypot(path_[target].x - pose.x, path_[target].y - pose.y) < lookahead) {
+  while (target < spot && std::hypot(path_[target].x - pose.x, path_[target].y - pose.y) < lookahead) {
     ++target;
   }
   const Pose2D local = pose.between(path_[target]);
   const double angle = std::atan2(local.y, local.x);
+  double to_spot = 1e9;
+  if (spot_ahead) {
+    to_spot = std::hypot(path_[spot].x - pose.x, path_[spot].y - pose.y);
+    const Pose2D at_spot = pose.between(path_[spot]);
+    if (to_spot <= o.spot_tolerance_m || (to_spot <= 3.0 * o.spot_tolerance_m && at_spot.x <= 0.0)) {
+      progress_ = spot;
+      turning_ = spot + 1;
+      if (turnOnTheSpot(pose, current, dt, costmap, out)) return out;
+      return compute(pose, current, dt, costmap);  // the turn was done already: go on along the path
+    }
+  }
 
   VelocityCommand wanted;
   const bool on_the_spot = std::fabs(angle) > o.rotate_to_heading_angle;
@@ -168,9 +231,10 @@ PurePursuitController::Output PurePursuitController::compute(const Pose2D& pose,
         v *= 1.0 - f * (1.0 - o.proximity_min_scale);
       }
     }
-    // Approach regulation.
-    if (out.distance_to_goal < o.approach_distance_m) {
-      v = std::min(v, std::max(o.min_approach_velocity, o.desired_linear_velocity * out.distance_to_goal / o.approach_distance_m));
+    // Approach regulation, at the goal and at a turn on the spot.
+    const double approach = std::min(out.distance_to_goal, to_spot);
+    if (approach < o.approach_distance_m) {
+      v = std::min(v, std::max(o.min_approach_velocity, o.desired_linear_velocity * approach / o.approach_distance_m));
     }
     // The angular limit caps the speed on a curve.
     double w = v * curvature;

@@ -143,6 +143,7 @@ TEST(Navigator, FallsBackToTheGridPathWhenOmplRunsOutOfTime) {
   Navigator::Options o;
   o.planner.time_limit_s = 1e-4;  // OMPL cannot finish
   o.planner.guide_fallback = false;  // the planner's own fallback: see OmplPlanner's tests
+  o.lattice_fallback = false;        // the next test
   std::string reason;
   EXPECT_FALSE(Navigator(o).setGoal({10.0, 6.0, 0.0}, {2.0, 2.0, 0.0}, 0.0, costmap, reason));
   EXPECT_NE(reason.find("no path found within"), std::string::npos) << reason;
@@ -150,6 +151,25 @@ TEST(Navigator, FallsBackToTheGridPathWhenOmplRunsOutOfTime) {
   Navigator nav(o);
   const Outcome r = navigate(map, costmap, nav, {2.0, 2.0, 0.0}, {10.0, 6.0, M_PI / 2}, 120.0);
   EXPECT_EQ(r.state, Navigator::State::kSucceeded) << r.reason;
+  EXPECT_EQ(r.collisions, 0);
+}
+
+TEST(Navigator, FallsBackToTheLatticePathWhenOmplRunsOutOfTime) {
+  const OccupancyGrid map = room(1.4);
+  Costmap costmap(map);
+  Navigator::Options o;
+  o.planner.time_limit_s = 1e-4;  // OMPL cannot finish
+  o.planner.guide_fallback = false;
+  o.replan_interval_s = 2.0;      // the replans on the way are the lattice planner's too
+  Navigator nav(o);
+  std::string reason;
+  const Pose2D start{2.0, 2.0, 0.0}, goal{10.0, 6.0, M_PI / 2};
+  ASSERT_TRUE(nav.setGoal(goal, start, 0.0, costmap, reason)) << reason;
+  EXPECT_TRUE(nav.onLatticePath());
+  const Outcome r = navigate(map, costmap, nav, start, goal, 120.0);
+  EXPECT_EQ(r.state, Navigator::State::kSucceeded) << r.reason;
+  EXPECT_TRUE(nav.onLatticePath());
+  EXPECT_EQ(r.recoveries, 0);
   EXPECT_EQ(r.collisions, 0);
 }
 

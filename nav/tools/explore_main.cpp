@@ -5,6 +5,7 @@
 //
 //   explore [--world NAME] [--slam BACKEND] [--slam-config YAML] [--time-limit S]
 //           [--seed N] [--planner grid|ompl] [--plan-time S] [--replan-time S] [--guide-fallback on|off]
+//           [--lattice-fallback on|off]
 //           [--max-range M] [--sensors YAML]
 //           [--potential-scale K] [--gain-scale K] [--min-frontier-size M] [--out DIR]
 //
@@ -12,6 +13,7 @@
 // --replan-time: its limit for the replans while following (default: --plan-time).
 // --guide-fallback: OMPL out of time takes the grid path when the footprint fits
 // all along it (default on).
+// --lattice-fallback: then the lattice planner's path (default on).
 // --potential-scale, --gain-scale, --min-frontier-size: the frontier cost, as explore_lite's.
 //
 // With --out, DIR gets the SLAM map (map.yaml/.pgm, map.png), path.png (SLAM,
@@ -144,6 +146,9 @@ int main(int argc, char** argv) {
       else if (k == "--guide-fallback") {
         if (v != "on" && v != "off") throw wheelchair_hw::UsageError("--guide-fallback: on or off");
         o.navigator.planner.guide_fallback = v == "on";
+      } else if (k == "--lattice-fallback") {
+        if (v != "on" && v != "off") throw wheelchair_hw::UsageError("--lattice-fallback: on or off");
+        o.navigator.lattice_fallback = v == "on";
       } else if (k == "--planner") {
         if (v != "grid" && v != "ompl") throw wheelchair_hw::UsageError("--planner: grid or ompl");
         o.navigator.use_grid_planner = v == "grid";

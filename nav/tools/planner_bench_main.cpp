@@ -20,6 +20,7 @@
 #include "wheelchair_hw/usage_error.h"
 #include "wheelchair_nav/costmap.h"
 #include "wheelchair_nav/grid_planner.h"
+#include "wheelchair_nav/lattice_planner.h"
 #include "wheelchair_nav/ompl_planner.h"
 #include "wheelchair_sim/world_loader.h"
 
@@ -129,12 +130,7 @@ int main(int argc, char** argv) {
   // the spot from the start heading onto it and from it to the goal heading.
   const GridPlanner astar;
   auto turnIsFree = [&](double x, double y, double from, double to) {
-    const double delta = wheelchair_hw::normalizeAngle(to - from);
-    const int steps = static_cast<int>(std::ceil(std::fabs(delta) / 0.05)) + 1;
-    for (int i = 0; i <= steps; ++i) {
-      if (costmap.footprintInCollision({x, y, from + delta * i / steps})) return false;
-    }
-    return true;
+    return wheelchair_nav::LatticePlanner::turnFree(costmap, x, y, from, to);
   };
   auto surelyFeasible = [&](const Pose2D& s, const Pose2D& g) {
     const GridPlanner::Result r = astar.plan(costmap, s, g);
@@ -183,6 +179,30 @@ int main(int argc, char** argv) {
     j.add("median_s", median(times), "%.4f").add("p95_s", percentile(times, 0.95), "%.4f");
     j.add("median_length_m", median(lengths), "%.2f");
     std::printf("%s\n", j.str().c_str());
+  }
+  {
+    wheelchair_nav::LatticePlanner::Options o;
+    o.time_limit_s = args.time_limit;
+    o.allow_unknown = false;
+    const wheelchair_nav::LatticePlanner planner(o);
+    std::vector<double> times, lengths;
+    int solved = 0;
+    for (const auto& p : pairs) {
+      const wheelchair_nav::LatticePlanner::Result r = planner.plan(costmap, p.first, p.second);
+      times.push_back(r.time_s);
+      if (r.ok) {
+        ++solved;
+        lengths.push_back(r.length_m);
+      }
+    }
+    wheelchair_hw::JsonObject j;
+    j.add("bench", "planner").add("world", args.world).add("planner", "lattice").add("pairs", static_cast<int>(pairs.size()));
+    j.add("time_limit_s", args.time_limit, "%.2f");
+    j.add("solved_share", pairs.empty() ? 0.0 : double(solved) / pairs.size(), "%.3f");
+    j.add("median_s", median(times), "%.4f").add("p95_s", percentile(times, 0.95), "%.4f");
+    j.add("median_length_m", median(lengths), "%.2f");
+    std::printf("%s\n", j.str().c_str());
+    std::fflush(stdout);
   }
   for (const std::string& name : args.algorithms) {
     OmplPlanner::Options o;

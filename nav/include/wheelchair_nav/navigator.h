@@ -9,6 +9,7 @@
 #include "wheelchair_hw/velocity_command.h"
 #include "wheelchair_nav/costmap.h"
 #include "wheelchair_nav/grid_planner.h"
+#include "wheelchair_nav/lattice_planner.h"
 #include "wheelchair_nav/ompl_planner.h"
 #include "wheelchair_nav/pure_pursuit_controller.h"
 
@@ -31,6 +32,12 @@ class Navigator {
     // (guarded by the controller's footprint check). Off: in Freiburg 079 it
     // led the chair into spots it could not leave more often than it helped.
     bool grid_fallback = false;
+    // When OMPL runs out of time, the lattice planner's path (straight runs
+    // and turns on the spot, the footprint checked all along): a narrow door
+    // that the chair must turn into is where OMPL runs out of time. A goal
+    // followed on such a path is replanned with the lattice planner too.
+    bool lattice_fallback = true;
+    LatticePlanner::Options lattice;
     double replan_interval_s = 5.0;
     // OMPL's time limit for those periodic replans (s; 0: planner.time_limit_s).
     // One that runs out of time keeps the current path.
@@ -78,13 +85,14 @@ class Navigator {
   Navigator(const Navigator&) = delete;
   Navigator& operator=(const Navigator&) = delete;
 
-  // A plan to `goal` (with grid_fallback when OMPL runs out of time): what
+  // A plan to `goal` (with the lattice or grid fallback when OMPL runs out of time): what
   // setGoal() starts from. Const and touches no state, so it may run on
   // another thread while update() drives the current goal.
   struct Plan {
     bool ok = false;
     std::string reason;
     bool timed_out = false;  // OMPL found nothing in time (no grid fallback either)
+    bool from_lattice = false;  // the lattice planner's path
     std::vector<wheelchair_hw::Pose2D> path;
   };
   Plan planGoal(const wheelchair_hw::Pose2D& goal, const wheelchair_hw::Pose2D& pose, const Costmap& costmap,
@@ -105,6 +113,8 @@ class Navigator {
                 double now, double dt, const Costmap& costmap);
 
   State state() const { return state_; }
+  // The current path is the lattice planner's (its fallback).
+  bool onLatticePath() const { return on_lattice_path_; }
   const std::string& reason() const { return reason_; }
   int recoveries() const { return recoveries_; }
   const std::vector<wheelchair_hw::Pose2D>& path() const { return controller_.path(); }
@@ -116,6 +126,11 @@ class Navigator {
   // periodic: a replan while following (replanner_'s time limit).
   bool plan(const wheelchair_hw::Pose2D& pose, double now, const Costmap& costmap, std::string& reason, bool periodic = false);
   static OmplPlanner::Options replannerOptions(const Options& o);
+  static LatticePlanner::Options latticeOptions(const Options& o);
+  Plan latticePlan(const wheelchair_hw::Pose2D& goal, const wheelchair_hw::Pose2D& pose, const Costmap& costmap) const;
+  // planGoal(); lattice_only: the lattice planner alone (a replan of a lattice path).
+  Plan planWith(const wheelchair_hw::Pose2D& goal, const wheelchair_hw::Pose2D& pose, const Costmap& costmap,
+                bool periodic, bool lattice_only) const;
   Output step(const wheelchair_hw::Pose2D& pose, double pose_stamp, const wheelchair_hw::VelocityCommand& velocity,
               double now, double dt, const Costmap& costmap);
   bool madeProgress(const wheelchair_hw::Pose2D& pose);
@@ -131,6 +146,8 @@ class Navigator {
   OmplPlanner ompl_;
   OmplPlanner replanner_;  // ompl_ with replan_time_limit_s
   GridPlanner grid_;
+  LatticePlanner lattice_;
+  bool on_lattice_path_ = false;  // the current path is the lattice planner's
   State state_ = State::kIdle;
   std::string reason_;
   wheelchair_hw::Pose2D goal_;

@@ -14,7 +14,9 @@ namespace wheelchair_nav {
 // lookahead ahead on the path, slow down in curves, near obstacles and near
 // the goal, turn on the spot when the path points away, stop in front of a
 // collision the live costmap shows on the arc ahead. Honours the chair's
-// velocity and acceleration limits.
+// velocity and acceleration limits. Where the path turns on the spot (poses
+// at one position, as LatticePlanner gives them), the chair drives to that
+// point and turns through their headings there before going on.
 class PurePursuitController {
  public:
   struct Options {
@@ -42,6 +44,11 @@ class PurePursuitController {
     // The arc of the command is checked this far ahead (s) with the footprint,
     // but not beyond the lookahead point.
     double collision_horizon_s = 1.5;
+    // A turn on the spot starts within this distance of its point (or a few
+    // times it, once the point is behind), and each of its headings is
+    // reached within spot_yaw_tolerance.
+    double spot_tolerance_m = 0.02;
+    double spot_yaw_tolerance = 0.03;  // rad
 
     static Options fromModel(const wheelchair_hw::WheelchairModel& model);
   };
@@ -72,6 +79,8 @@ class PurePursuitController {
   const Options& options() const { return options_; }
   // Within the goal's xy tolerance once: only turning to its heading is left.
   bool rotatingToGoal() const { return rotating_to_goal_; }
+  // Turning on the spot at one of the path's turns.
+  bool turningOnTheSpot() const { return turning_ != kNotTurning; }
 
  private:
   wheelchair_hw::VelocityCommand limitAcceleration(const wheelchair_hw::VelocityCommand& wanted,
@@ -79,10 +88,22 @@ class PurePursuitController {
   bool arcCollides(const wheelchair_hw::Pose2D& pose, const wheelchair_hw::VelocityCommand& v, double max_distance,
                    const Costmap& costmap) const;
 
+  // One step of a turn on the spot; false when the turn is done.
+  bool turnOnTheSpot(const wheelchair_hw::Pose2D& pose, const wheelchair_hw::VelocityCommand& current, double dt,
+                     const Costmap* costmap, Output& out);
+
+  static constexpr std::size_t kNotTurning = static_cast<std::size_t>(-1);
+  struct SpotTurn {
+    std::size_t first, last;  // path indices of the poses at its point
+  };
+
   Options options_;
   std::vector<wheelchair_hw::Pose2D> path_;
   std::size_t progress_ = 0;  // index of the path pose nearest the chair, never moving back
   bool rotating_to_goal_ = false;
+  std::vector<SpotTurn> spot_turns_;  // in path order, the goal's own excluded
+  std::size_t next_spot_turn_ = 0;
+  std::size_t turning_ = kNotTurning;  // path index of the heading being turned to
 };
 
 }  // namespace wheelchair_nav

@@ -176,7 +176,7 @@ ExplorationRun::Result ExplorationRun::run() const {
       if (o.log) {
         char text[160];
         std::snprintf(text, sizeof text, "goal (%.2f, %.2f) from (%.2f, %.2f): %s", d.goal.x, d.goal.y, pose.x, pose.y,
-                      has_goal ? "planned" : why.c_str());
+                      has_goal ? (navigator.onLatticePath() ? "planned (lattice)" : "planned") : why.c_str());
         o.log(t, text);
       }
       // A rejected goal: the explorer sees the abort next step and blacklists

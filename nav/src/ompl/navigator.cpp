@@ -15,7 +15,8 @@ Navigator::Navigator(Options options)
       controller_(options_.controller),
       ompl_(options_.planner),
       replanner_(replannerOptions(options_)),
-      grid_(options_.grid) {
+      grid_(options_.grid),
+      lattice_(latticeOptions(options_)) {
   const Options& o = options_;
   if (!(o.replan_interval_s > 0.0)) throw std::invalid_argument("Navigator: replan_interval_s must be > 0");
   if (!(o.replan_time_limit_s >= 0.0)) throw std::invalid_argument("Navigator: replan_time_limit_s must be >= 0");
@@ -48,9 +49,32 @@ OmplPlanner::Options Navigator::replannerOptions(const Options& o) {
   return p;
 }
 
+LatticePlanner::Options Navigator::latticeOptions(const Options& o) {
+  LatticePlanner::Options l = o.lattice;
+  l.allow_unknown = o.planner.allow_unknown;
+  return l;
+}
+
+Navigator::Plan Navigator::latticePlan(const Pose2D& goal, const Pose2D& pose, const Costmap& costmap) const {
+  Plan p;
+  LatticePlanner::Result r = lattice_.plan(costmap, pose, goal);
+  p.ok = r.ok;
+  p.reason = r.reason;
+  p.timed_out = r.timed_out;
+  p.from_lattice = r.ok;
+  p.path = std::move(r.path);
+  return p;
+}
+
 Navigator::Plan Navigator::planGoal(const Pose2D& goal, const Pose2D& pose, const Costmap& costmap,
                                     bool periodic) const {
+  return planWith(goal, pose, costmap, periodic, periodic && on_lattice_path_);
+}
+
+Navigator::Plan Navigator::planWith(const Pose2D& goal, const Pose2D& pose, const Costmap& costmap, bool periodic,
+                                    bool lattice_only) const {
   Plan p;
+  if (lattice_only) return latticePlan(goal, pose, costmap);
   if (options_.use_grid_planner) {
     GridPlanner::Result r = grid_.plan(costmap, pose, goal);
     p.ok = r.ok;
@@ -63,7 +87,13 @@ Navigator::Plan Navigator::planGoal(const Pose2D& goal, const Pose2D& pose, cons
   p.reason = r.reason;
   p.timed_out = r.timed_out && !r.ok;
   p.path = std::move(r.path);
-  if (p.ok || !options_.grid_fallback || !r.timed_out) return p;
+  if (p.ok || !r.timed_out) return p;
+  if (options_.lattice_fallback) {
+    Plan l = latticePlan(goal, pose, costmap);
+    if (l.ok) return l;
+    p.reason += "; the lattice planner: " + l.reason;
+  }
+  if (!options_.grid_fallback) return p;
   // OMPL ran out of time (a narrow passage, a long way round): the grid path,
   // which the controller's footprint check guards.
   GridPlanner::Result g = grid_.plan(costmap, pose, goal);
@@ -82,6 +112,7 @@ bool Navigator::plan(const Pose2D& pose, double now, const Costmap& costmap, std
     reason = p.reason;
     return false;
   }
+  on_lattice_path_ = p.from_lattice;
   controller_.setPath(std::move(p.path));
   return true;
 }
@@ -113,6 +144,7 @@ bool Navigator::setGoal(const Pose2D& goal, const Pose2D& pose, double now, cons
     reason = reason_;
     return false;
   }
+  on_lattice_path_ = plan.from_lattice;
   controller_.setPath(plan.path);
   state_ = State::kFollowing;
   reason_.clear();
@@ -172,6 +204,10 @@ Navigator::Output Navigator::startRecovery(const Pose2D& pose, double now, const
 
 bool Navigator::madeProgress(const Pose2D& pose) {
   if (std::hypot(pose.x - progress_pose_.x, pose.y - progress_pose_.y) >= options_.progress_distance_m) return true;
+  // A turn on the spot on the path (the controller turns one way to each heading).
+  if (controller_.turningOnTheSpot()) {
+    return std::fabs(wheelchair_hw::normalizeAngle(pose.theta - progress_pose_.theta)) >= options_.progress_angle;
+  }
   if (!controller_.rotatingToGoal()) return false;
   const double yaw_error = std::fabs(wheelchair_hw::normalizeAngle(goal_.theta - pose.theta));
   if (best_yaw_error_ > 1e8) best_yaw_error_ = yaw_error;
@@ -273,18 +309,21 @@ Navigator::Output Navigator::step(const Pose2D& pose, double pose_stamp, const V
       Plan p = pending_.get();
       last_plan_timed_out_ = p.timed_out;
       if (p.ok) {
+        on_lattice_path_ = p.from_lattice;
         controller_.setPath(std::move(p.path));
       } else if (!p.timed_out) {
         return startRecovery(pose, now, velocity, dt, costmap, p.reason);
       }
     }
   } else if (now - last_plan_ >= options_.replan_interval_s && to_goal > options_.replan_min_distance_m &&
-             !controller_.rotatingToGoal()) {
+             !controller_.rotatingToGoal() && !controller_.turningOnTheSpot()) {
     if (options_.background_replans) {
       last_plan_ = now;
       auto copy = std::make_shared<const Costmap>(costmap);
       const Pose2D from = pose, to = goal_;
-      pending_ = std::async(std::launch::async, [this, copy, from, to] { return planGoal(to, from, *copy, true); });
+      const bool lattice_only = on_lattice_path_;
+      pending_ = std::async(std::launch::async,
+                            [this, copy, from, to, lattice_only] { return planWith(to, from, *copy, true, lattice_only); });
     } else {
       std::string why;
       if (!plan(pose, now, costmap, why, true) && !last_plan_timed_out_) {

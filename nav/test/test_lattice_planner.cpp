@@ -1,0 +1,214 @@
+// The lattice planner on hand-made maps: a path through a door the chair must
+// turn into from a corridor, made only of moves a differential drive can make
+// (straight along the heading, turns on the spot), clear of walls all along;
+// the same path every time; clear reasons for goals it cannot reach. And the
+// controller driving the simulated chair along such a path through the door.
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <limits>
+#include <memory>
+#include <stdexcept>
+
+#include "wheelchair_hw/occupancy_grid.h"
+#include "wheelchair_nav/costmap.h"
+#include "wheelchair_nav/lattice_planner.h"
+#include "wheelchair_nav/pure_pursuit_controller.h"
+#include "wheelchair_sim/grid_world.h"
+#include "wheelchair_sim/odometry_noise.h"
+#include "wheelchair_sim/simulation.h"
+
+namespace wheelchair_nav {
+namespace {
+
+using wheelchair_hw::OccupancyGrid;
+using wheelchair_hw::Pose2D;
+using wheelchair_hw::VelocityCommand;
+
+constexpr double kRes = 0.05;
+
+void fill(OccupancyGrid& g, double x0, double y0, double x1, double y1, int8_t value) {
+  for (int y = 0; y < g.height(); ++y) {
+    for (int x = 0; x < g.width(); ++x) {
+      const double cx = (x + 0.5) * kRes, cy = (y + 0.5) * kRes;
+      if (cx >= x0 && cx <= x1 && cy >= y0 && cy <= y1) g.set(x, y, value);
+    }
+  }
+}
+
+// A corridor 1.8 m wide (y 0.1..1.9) along x 0.1..9.9, and above it a room
+// (y 2.0..5.9) behind a wall with a door 0.85 m wide at x 5.0..5.85.
+OccupancyGrid corridorAndRoom(bool door_open = true) {
+  OccupancyGrid g(200, 120, kRes, 0.0, 0.0, OccupancyGrid::kOccupied);
+  fill(g, 0.1, 0.1, 9.9, 1.9, OccupancyGrid::kFree);
+  fill(g, 0.1, 2.0, 9.9, 5.9, OccupancyGrid::kFree);
+  if (door_open) fill(g, 5.0, 1.85, 5.85, 2.05, OccupancyGrid::kFree);
+  return g;
+}
+
+// Every pose fits, and every step is one a differential drive makes: a turn
+// on the spot (free all through) or a straight move along the heading.
+void expectDrivable(const Costmap& cm, const std::vector<Pose2D>& path) {
+  ASSERT_GE(path.size(), 2u);
+  for (std::size_t i = 0; i < path.size(); ++i) {
+    ASSERT_FALSE(cm.footprintInCollision(path[i])) << "pose " << i << " at " << path[i].x << ", " << path[i].y;
+    if (i == 0) continue;
+    const Pose2D& a = path[i - 1];
+    const Pose2D& b = path[i];
+    const double step = std::hypot(b.x - a.x, b.y - a.y);
+    if (step < 1e-9) {
+      EXPECT_TRUE(LatticePlanner::turnFree(cm, a.x, a.y, a.theta, b.theta)) << "turn at pose " << i;
+    } else {
+      EXPECT_LE(step, 0.05 + 1e-9) << "pose " << i;
+      EXPECT_NEAR(wheelchair_hw::normalizeAngle(std::atan2(b.y - a.y, b.x - a.x) - a.theta), 0.0, 1e-9)
+          << "pose " << i - 1 << " does not face its move";
+    }
+  }
+}
+
+TEST(LatticePlanner, TurnsFromTheCorridorIntoTheDoor) {
+  const Costmap cm(corridorAndRoom());
+  const Pose2D start{1.0, 1.0, 0.0}, goal{5.425, 4.0, M_PI / 2};
+  const LatticePlanner::Result r = LatticePlanner().plan(cm, start, goal);
+  ASSERT_TRUE(r.ok) << r.reason;
+  expectDrivable(cm, r.path);
+  EXPECT_DOUBLE_EQ(r.path.front().x, start.x);
+  EXPECT_DOUBLE_EQ(r.path.front().y, start.y);
+  EXPECT_DOUBLE_EQ(r.path.back().x, goal.x);
+  EXPECT_DOUBLE_EQ(r.path.back().y, goal.y);
+  EXPECT_DOUBLE_EQ(r.path.back().theta, goal.theta);
+  // It passes the doorway (y 1.9..2.0) within its middle, and turns on the spot somewhere.
+  bool through_door = false, turns = false;
+  for (std::size_t i = 0; i < r.path.size(); ++i) {
+    const Pose2D& p = r.path[i];
+    if (p.y > 1.9 && p.y < 2.0) {
+      through_door = true;
+      EXPECT_NEAR(p.x, 5.425, 0.06);
+      EXPECT_NEAR(p.theta, M_PI / 2, 0.15);
+    }
+    if (i > 0 && std::hypot(p.x - r.path[i - 1].x, p.y - r.path[i - 1].y) < 1e-9) turns = true;
+  }
+  EXPECT_TRUE(through_door);
+  EXPECT_TRUE(turns);
+  // Not far off the shortest way: 4.4 m along, 3 m up.
+  EXPECT_LT(r.length_m, 4.425 + 3.0 + 1.0);
+  EXPECT_GT(r.expanded, 0);
+}
+
+TEST(LatticePlanner, GivesTheSamePathEveryTime) {
+  const Costmap cm(corridorAndRoom());
+  const Pose2D start{8.7, 1.2, 2.5}, goal{3.0, 5.0, 0.0};
+  const LatticePlanner::Result a = LatticePlanner().plan(cm, start, goal);
+  const LatticePlanner::Result b = LatticePlanner().plan(cm, start, goal);
+  ASSERT_TRUE(a.ok) << a.reason;
+  expectDrivable(cm, a.path);
+  ASSERT_EQ(a.path.size(), b.path.size());
+  for (std::size_t i = 0; i < a.path.size(); ++i) {
+    EXPECT_EQ(a.path[i].x, b.path[i].x);
+    EXPECT_EQ(a.path[i].y, b.path[i].y);
+    EXPECT_EQ(a.path[i].theta, b.path[i].theta);
+  }
+}
+
+TEST(LatticePlanner, ADoorTooNarrowForTheChairHasNoPath) {
+  OccupancyGrid g = corridorAndRoom(false);
+  fill(g, 5.0, 1.85, 5.55, 2.05, OccupancyGrid::kFree);  // 0.55 m: narrower than the chair (0.65 m)
+  const Costmap cm(g);
+  const LatticePlanner::Result r = LatticePlanner().plan(cm, {1.0, 1.0, 0.0}, {5.3, 4.0, M_PI / 2});
+  EXPECT_FALSE(r.ok);
+  EXPECT_NE(r.reason.find("no path"), std::string::npos) << r.reason;
+  EXPECT_TRUE(r.path.empty());
+}
+
+// A passage 0.76 m wide running at 0.95 rad (between two lattice headings)
+// into a room: the chair in it, facing along it, cannot turn to any lattice
+// heading, so the path first goes straight ahead into the room.
+TEST(LatticePlanner, DrivesStraightOutOfAPassageWhereItCannotTurn) {
+  OccupancyGrid g(200, 160, kRes, 0.0, 0.0, OccupancyGrid::kOccupied);
+  fill(g, 0.1, 3.5, 9.9, 7.9, OccupancyGrid::kFree);
+  const double ux = std::cos(0.95), uy = std::sin(0.95);
+  for (int y = 0; y < g.height(); ++y) {
+    for (int x = 0; x < g.width(); ++x) {
+      const double px = (x + 0.5) * kRes - 2.0, py = (y + 0.5) * kRes - 0.5;
+      const double along = px * ux + py * uy, across = -px * uy + py * ux;
+      if (along >= 0.0 && along <= 3.9 && std::fabs(across) <= 0.38) g.set(x, y, OccupancyGrid::kFree);
+    }
+  }
+  const Costmap cm(g);
+  const Pose2D start{2.0 + 3.44 * ux, 0.5 + 3.44 * uy, 0.95};
+  ASSERT_FALSE(cm.footprintInCollision(start));
+  const Pose2D goal{1.5, 5.5, M_PI};
+  LatticePlanner::Options no_run_up;
+  no_run_up.max_straight_start_m = 0.0;
+  const LatticePlanner::Result stuck = LatticePlanner(no_run_up).plan(cm, start, goal);
+  EXPECT_FALSE(stuck.ok);
+  EXPECT_NE(stuck.reason.find("cannot turn where it stands"), std::string::npos) << stuck.reason;
+  const LatticePlanner::Result r = LatticePlanner().plan(cm, start, goal);
+  ASSERT_TRUE(r.ok) << r.reason;
+  for (const Pose2D& p : r.path) ASSERT_FALSE(cm.footprintInCollision(p)) << p.x << ", " << p.y << ", " << p.theta;
+  // Straight ahead, still facing along the passage (a small turn it has room
+  // for aside), until it is out in the room.
+  double run_up = 0.0;
+  for (std::size_t i = 1; i < r.path.size() && std::fabs(r.path[i].theta - 0.95) < 0.05; ++i) {
+    run_up = std::hypot(r.path[i].x - start.x, r.path[i].y - start.y);
+  }
+  EXPECT_GT(run_up, 0.25);
+  EXPECT_DOUBLE_EQ(r.path.back().x, goal.x);
+}
+
+TEST(LatticePlanner, BadGoalsAndPosesGiveReasons) {
+  const Costmap cm(corridorAndRoom());
+  const LatticePlanner planner;
+  const double nan = std::numeric_limits<double>::quiet_NaN();
+  EXPECT_NE(planner.plan(cm, {nan, 1.0, 0.0}, {3.0, 1.0, 0.0}).reason.find("not finite"), std::string::npos);
+  EXPECT_NE(planner.plan(cm, {1.0, 1.0, 0.0}, {3.0, 1.0, nan}).reason.find("not finite"), std::string::npos);
+  EXPECT_NE(planner.plan(cm, {1.0, 1.0, 0.0}, {30.0, 1.0, 0.0}).reason.find("outside the map"), std::string::npos);
+  // In the wall between corridor and room.
+  EXPECT_NE(planner.plan(cm, {1.0, 1.0, 0.0}, {2.0, 1.95, 0.0}).reason.find("obstacle"), std::string::npos);
+  // A closed room: unreachable.
+  const Costmap closed(corridorAndRoom(false));
+  const LatticePlanner::Result r = planner.plan(closed, {1.0, 1.0, 0.0}, {3.0, 4.0, 0.0});
+  EXPECT_FALSE(r.ok);
+  EXPECT_NE(r.reason.find("unreachable"), std::string::npos) << r.reason;
+  LatticePlanner::Options bad;
+  bad.time_limit_s = 0.0;
+  EXPECT_THROW(LatticePlanner{bad}, std::invalid_argument);
+  bad = {};
+  bad.unknown_cost = 300;
+  EXPECT_THROW(LatticePlanner{bad}, std::invalid_argument);
+}
+
+// The controller drives the simulated chair along the lattice path from the
+// corridor into the room: it arrives without touching a wall.
+TEST(LatticePlanner, TheControllerDrivesItsPathThroughTheDoor) {
+  const OccupancyGrid map = corridorAndRoom();
+  const Costmap cm(map);
+  const Pose2D start{1.0, 1.0, 0.0}, goal{5.425, 4.0, M_PI / 2};
+  const LatticePlanner::Result plan = LatticePlanner().plan(cm, start, goal);
+  ASSERT_TRUE(plan.ok) << plan.reason;
+
+  auto world = std::make_shared<wheelchair_sim::GridWorld>("corridor", map);
+  wheelchair_sim::Simulation::Options so;
+  so.start = start;
+  wheelchair_sim::Simulation sim(world, wheelchair_hw::WheelchairModel(), {},
+                                 wheelchair_sim::OdometryNoise::create("none"), so);
+  PurePursuitController controller(PurePursuitController::Options::fromModel(wheelchair_hw::WheelchairModel()));
+  controller.setPath(plan.path);
+  bool reached = false, turned_on_the_spot = false;
+  const double dt = 0.05;
+  for (double t = 0.0; t < 120.0 && !reached; t += dt) {
+    const PurePursuitController::Output out = controller.compute(sim.groundTruth(), sim.velocity(), dt, &cm);
+    ASSERT_NE(out.status, PurePursuitController::Status::kBlocked) << out.reason << " at t " << t;
+    turned_on_the_spot = turned_on_the_spot || controller.turningOnTheSpot();
+    reached = out.status == PurePursuitController::Status::kGoalReached;
+    for (int i = 0; i < 5; ++i) sim.step(out.command);
+  }
+  const Pose2D end = sim.groundTruth();
+  EXPECT_TRUE(reached) << "ended at " << end.x << ", " << end.y;
+  EXPECT_TRUE(turned_on_the_spot);
+  EXPECT_EQ(sim.collisions(), 0);
+  EXPECT_LT(std::hypot(end.x - goal.x, end.y - goal.y), 0.2 + 0.02);
+}
+
+}  // namespace
+}  // namespace wheelchair_nav
