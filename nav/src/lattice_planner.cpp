@@ -11,6 +11,7 @@
 #include <unordered_map>
 
 #include "grid_traversal.h"
+#include "wheelchair_nav/drivable_path.h"
 
 namespace wheelchair_nav {
 
@@ -18,12 +19,33 @@ using wheelchair_hw::Pose2D;
 
 namespace {
 
-constexpr int kHeadings = 16;
-// The 16 lattice directions in cells; a forward move goes from cell centre to cell centre.
-constexpr int kDx[kHeadings] = {1, 2, 1, 1, 0, -1, -1, -2, -1, -2, -1, -1, 0, 1, 1, 2};
-constexpr int kDy[kHeadings] = {0, 1, 1, 2, 1, 2, 1, 1, 0, -1, -1, -2, -1, -2, -1, -1};
+constexpr int kHeadings = 32;
+// The lattice directions in cells, counter-clockwise from +x: the primitive
+// vectors with components up to 3 (steps of 7 to 18 degrees). A move goes
+// from cell centre to cell centre.
+struct Directions {
+  int dx[kHeadings], dy[kHeadings];
+  double heading[kHeadings];
+  Directions() {
+    const int quadrant[8][2] = {{1, 0}, {3, 1}, {2, 1}, {3, 2}, {1, 1}, {2, 3}, {1, 2}, {1, 3}};
+    for (int q = 0; q < 4; ++q) {
+      for (int i = 0; i < 8; ++i) {
+        int x = quadrant[i][0], y = quadrant[i][1];
+        for (int r = 0; r < q; ++r) {
+          const int t = x;
+          x = -y;
+          y = t;
+        }
+        dx[8 * q + i] = x;
+        dy[8 * q + i] = y;
+        heading[8 * q + i] = std::atan2(y, x);
+      }
+    }
+  }
+};
+const Directions kDirections;
 
-double headingOf(int k) { return std::atan2(kDy[k], kDx[k]); }
+double headingOf(int k) { return kDirections.heading[k]; }
 
 double now() { return std::chrono::duration<double>(std::chrono::steady_clock::now().time_since_epoch()).count(); }
 
@@ -60,24 +82,39 @@ LatticePlanner::LatticePlanner(Options options) : options_(options) {
   if (o.unknown_cost < 0 || o.unknown_cost > Costmap::kMaxInflated) fail("unknown_cost must be in 0..252");
   if (!(o.rotation_cost_m >= 0.0) || !std::isfinite(o.rotation_cost_m)) fail("rotation_cost_m must be finite and >= 0");
   if (!(o.time_limit_s > 0.0)) fail("time_limit_s must be > 0");
+  if (!(o.clearance_m >= 0.0) || !std::isfinite(o.clearance_m)) fail("clearance_m must be finite and >= 0");
   if (!(o.heuristic_weight >= 1.0) || !std::isfinite(o.heuristic_weight)) fail("heuristic_weight must be finite and >= 1");
   if (!(o.max_segment_m > 0.0)) fail("max_segment_m must be > 0");
   if (!(o.max_straight_start_m >= 0.0)) fail("max_straight_start_m must be >= 0");
+  if (!(o.reverse_cost_factor >= 1.0) || !std::isfinite(o.reverse_cost_factor)) {
+    fail("reverse_cost_factor must be finite and >= 1");
+  }
   if (!(o.spot_turn_rad >= 0.0)) fail("spot_turn_rad must be >= 0");
   if (!(o.waypoint_spacing_m > 0.0)) fail("waypoint_spacing_m must be > 0");
 }
 
-bool LatticePlanner::turnFree(const Costmap& costmap, double x, double y, double from, double to) {
-  const double turn = wheelchair_hw::normalizeAngle(to - from);
-  const int steps = std::max(1, static_cast<int>(std::ceil(std::fabs(turn) / (3.0 * M_PI / 180.0))));
-  for (int s = 0; s <= steps; ++s) {
-    if (costmap.footprintInCollision({x, y, from + turn * s / steps})) return false;
-  }
-  return true;
-}
-
 LatticePlanner::Result LatticePlanner::plan(const Costmap& costmap, const Pose2D& start, const Pose2D& goal) const {
   const double t0 = now();
+  const Options& o = options_;
+  // With the clearance all along first; where that finds nothing, at the
+  // turns only (a controller holds a straight line better than the point of
+  // a turn); then without.
+  const double c = o.clearance_m;
+  const double passes[3][3] = {{c, c, 0.4}, {c, 0.0, 0.7}, {0.0, 0.0, 1.0}};  // turn, move, share of the time
+  Result r;
+  int expanded = 0;
+  for (const auto& pass : passes) {
+    if (c <= 0.0 && pass[2] < 1.0) continue;
+    r = search(costmap, start, goal, pass[0], pass[1], t0, t0 + pass[2] * o.time_limit_s);
+    r.expanded += expanded;
+    if (r.ok || r.expanded == expanded) return r;  // found, or failed before searching
+    expanded = r.expanded;
+  }
+  return r;
+}
+
+LatticePlanner::Result LatticePlanner::search(const Costmap& costmap, const Pose2D& start, const Pose2D& goal,
+                                              double turn_margin, double move_margin, double t0, double deadline) const {
   const Options& o = options_;
   Result r;
   auto fail = [&](const std::string& why) {
@@ -172,7 +209,7 @@ LatticePlanner::Result LatticePlanner::plan(const Costmap& costmap, const Pose2D
       double x, y;
       centre(static_cast<int32_t>(nd.state / kHeadings), x, y);
       nd.flags |= kFitChecked;
-      if (!costmap.footprintInCollision({x, y, headingOf(nd.state % kHeadings)})) nd.flags |= kFits;
+      if (DrivablePath::clear(costmap, {x, y, headingOf(nd.state % kHeadings)}, move_margin)) nd.flags |= kFits;
     }
     return (nd.flags & kFits) != 0;
   };
@@ -184,7 +221,9 @@ LatticePlanner::Result LatticePlanner::plan(const Costmap& costmap, const Pose2D
       const int k = static_cast<int>(nd.state % kHeadings);
       centre(static_cast<int32_t>(nd.state / kHeadings), x, y);
       nd.flags |= kTurnChecked;
-      if (turnFree(costmap, x, y, headingOf(k), headingOf((k + 1) % kHeadings))) nd.flags |= kTurnFree;
+      if (DrivablePath::turnFree(costmap, x, y, headingOf(k), headingOf((k + 1) % kHeadings), turn_margin)) {
+        nd.flags |= kTurnFree;
+      }
     }
     return (nd.flags & kTurnFree) != 0;
   };
@@ -198,25 +237,32 @@ LatticePlanner::Result LatticePlanner::plan(const Costmap& costmap, const Pose2D
   };
   // Start: every heading the chair can turn to where it stands, and where it
   // cannot turn (in a doorway, say), those it can turn to after driving
-  // straight ahead some way first. Such a seed's parent is -2 - its entry in `ahead`.
+  // straight ahead (or back) some way first. Such a seed's parent is -2 - its
+  // entry in `ahead`.
   std::vector<Pose2D> ahead;
   auto seed = [&](const Pose2D& at, int32_t cell, double cost, int32_t parent) {
     for (int k = 0; k < kHeadings; ++k) {
-      if (!turnFree(costmap, at.x, at.y, at.theta, headingOf(k))) continue;
+      if (!DrivablePath::turnFree(costmap, at.x, at.y, at.theta, headingOf(k))) continue;
       const int32_t id = nodeOf(static_cast<uint32_t>(cell) * kHeadings + k);
       nodes[id].flags |= kFitChecked | kFits;
       push(id, cost + o.rotation_cost_m * std::fabs(wheelchair_hw::normalizeAngle(headingOf(k) - at.theta)), parent);
     }
   };
   seed(start, s_cell, 0.0, -1);
-  for (int step = 1; open.empty() && step <= static_cast<int>(std::ceil(o.max_straight_start_m / res)); ++step) {
-    const Pose2D at{start.x + step * res * std::cos(start.theta), start.y + step * res * std::sin(start.theta), start.theta};
-    int cx = 0, cy = 0;
-    if (!costmap.worldToCell(at.x, at.y, cx, cy) || costmap.footprintInCollision(at)) break;
-    ahead.push_back(at);
-    seed(at, static_cast<int32_t>(costmap.index(cx, cy)), step * res, -1 - static_cast<int32_t>(ahead.size()));
+  const int straight_steps = static_cast<int>(std::ceil(o.max_straight_start_m / res));
+  for (int sense : {1, -1}) {
+    if (!open.empty() || (sense < 0 && !o.allow_reverse)) break;
+    for (int step = 1; open.empty() && step <= straight_steps; ++step) {
+      const double d = sense * step * res;
+      const Pose2D at{start.x + d * std::cos(start.theta), start.y + d * std::sin(start.theta), start.theta};
+      int cx = 0, cy = 0;
+      if (!costmap.worldToCell(at.x, at.y, cx, cy) || costmap.footprintInCollision(at)) break;
+      ahead.push_back(at);
+      const double cost = step * res * (sense > 0 ? 1.0 : o.reverse_cost_factor);
+      seed(at, static_cast<int32_t>(costmap.index(cx, cy)), cost, -1 - static_cast<int32_t>(ahead.size()));
+    }
   }
-  if (open.empty()) return fail("start is in collision (the chair cannot turn where it stands, nor ahead)");
+  if (open.empty()) return fail("start is in collision (the chair cannot turn where it stands, nor ahead or back)");
 
   int32_t reached = -1;
   double gcx = 0, gcy = 0;
@@ -227,7 +273,7 @@ LatticePlanner::Result LatticePlanner::plan(const Costmap& costmap, const Pose2D
     if (nodes[top.node].closed) continue;
     nodes[top.node].closed = true;
     ++r.expanded;
-    if ((r.expanded & 255) == 0 && now() - t0 > o.time_limit_s) {
+    if ((r.expanded & 255) == 0 && now() > deadline) {
       r.timed_out = true;
       return fail("no path found within " + std::to_string(o.time_limit_s) + " s");
     }
@@ -235,19 +281,22 @@ LatticePlanner::Result LatticePlanner::plan(const Costmap& costmap, const Pose2D
     const int32_t cell = static_cast<int32_t>(state / kHeadings);
     const int k = static_cast<int>(state % kHeadings);
     const double g = nodes[top.node].g;
-    if (cell == g_cell && turnFree(costmap, gcx, gcy, headingOf(k), goal.theta)) {
+    if (cell == g_cell && DrivablePath::turnFree(costmap, gcx, gcy, headingOf(k), goal.theta, turn_margin)) {
       reached = top.node;
       break;
     }
-    // Forward along the heading.
-    const int x = cell % w + kDx[k], y = cell / w + kDy[k];
-    if (x >= 0 && y >= 0 && x < w && y < h) {
+    // Forward along the heading, and back.
+    const int dx = kDirections.dx[k], dy = kDirections.dy[k];
+    for (int sense : {1, -1}) {
+      if (sense < 0 && !o.allow_reverse) break;
+      const int x = cell % w + sense * dx, y = cell / w + sense * dy;
+      if (x < 0 || y < 0 || x >= w || y >= h) continue;
       const int32_t next_cell = y * w + x;
       const double f = cellFactor(next_cell);
-      if (f >= 0.0) {
-        const int32_t id = nodeOf(static_cast<uint32_t>(next_cell) * kHeadings + k);
-        if (!nodes[id].closed && fits(id)) push(id, g + res * std::hypot(kDx[k], kDy[k]) * f, top.node);
-      }
+      if (f < 0.0) continue;
+      const int32_t id = nodeOf(static_cast<uint32_t>(next_cell) * kHeadings + k);
+      const double step = res * std::hypot(dx, dy) * f * (sense > 0 ? 1.0 : o.reverse_cost_factor);
+      if (!nodes[id].closed && fits(id)) push(id, g + step, top.node);
     }
     // Turns on the spot, one heading either way.
     const int up = (k + 1) % kHeadings, down = (k + kHeadings - 1) % kHeadings;
@@ -266,11 +315,16 @@ LatticePlanner::Result LatticePlanner::plan(const Costmap& costmap, const Pose2D
   }
   if (reached < 0) return fail("no path: no way for the footprint to the goal");
 
-  // The lattice path as positions, each with the headings the chair takes there in turn.
+  // The lattice path as positions, each with the headings the chair takes
+  // there in turn, and whether it backs into it.
   struct Stop {
     double x, y;
     std::vector<double> headings;  // arrival first, departure last
     uint8_t cost;                  // of the centre cell
+    bool reverse;                  // the move here is backwards
+  };
+  auto backwards = [](double ax, double ay, double bx, double by, double heading) {
+    return (bx - ax) * std::cos(heading) + (by - ay) * std::sin(heading) < 0.0;
   };
   std::vector<int32_t> chain;
   for (int32_t id = reached; id >= 0; id = nodes[id].parent) chain.push_back(id);
@@ -278,12 +332,13 @@ LatticePlanner::Result LatticePlanner::plan(const Costmap& costmap, const Pose2D
   std::vector<Stop> stops;
   const int32_t first_parent = nodes[chain.front()].parent;
   if (first_parent <= -2) {
-    // Straight ahead from the start first, to where the chair can turn.
+    // Straight ahead (or back) from the start first, to where the chair can turn.
     const Pose2D& at = ahead[static_cast<std::size_t>(-2 - first_parent)];
     int cx = 0, cy = 0;
     costmap.worldToCell(at.x, at.y, cx, cy);
-    stops.push_back({start.x, start.y, {start.theta}, costs[s_cell]});
-    stops.push_back({at.x, at.y, {start.theta}, costs[costmap.index(cx, cy)]});
+    stops.push_back({start.x, start.y, {start.theta}, costs[s_cell], false});
+    stops.push_back({at.x, at.y, {start.theta}, costs[costmap.index(cx, cy)],
+                     backwards(start.x, start.y, at.x, at.y, start.theta)});
   }
   for (int32_t id : chain) {
     const int32_t cell = static_cast<int32_t>(nodes[id].state / kHeadings);
@@ -291,7 +346,8 @@ LatticePlanner::Result LatticePlanner::plan(const Costmap& costmap, const Pose2D
     double x, y;
     centre(cell, x, y);
     if (stops.empty() || stops.back().x != x || stops.back().y != y) {
-      stops.push_back({x, y, {th}, costs[cell]});
+      const bool back = !stops.empty() && backwards(stops.back().x, stops.back().y, x, y, th);
+      stops.push_back({x, y, {th}, costs[cell], back});
     } else {
       stops.back().headings.push_back(th);
     }
@@ -305,13 +361,9 @@ LatticePlanner::Result LatticePlanner::plan(const Costmap& costmap, const Pose2D
   stops.back().y = goal.y;
   stops.back().headings.push_back(goal.theta);
 
-  // A straight segment from a to b facing along it: centre cells no costlier
-  // than `budget` and the footprint clear (a translation along the heading
-  // sweeps no more than its two ends when shorter than the footprint).
-  auto segmentFree = [&](double ax, double ay, double bx, double by, uint8_t budget) {
-    const double len = std::hypot(bx - ax, by - ay);
-    if (len < 1e-9) return true;
-    const double th = std::atan2(by - ay, bx - ax);
+  // A straight segment from a to b facing along it (or backing along it):
+  // centre cells no costlier than `budget`, and the footprint clear.
+  auto segmentFree = [&](double ax, double ay, double bx, double by, uint8_t budget, bool reverse) {
     const double u0 = (ax - costmap.originX()) / res, v0 = (ay - costmap.originY()) / res;
     const double u1 = (bx - costmap.originX()) / res, v1 = (by - costmap.originY()) / res;
     const bool blocked = detail::traverseSegment(u0, v0, u1, v1, [&](int i, int j) {
@@ -319,37 +371,13 @@ LatticePlanner::Result LatticePlanner::plan(const Costmap& costmap, const Pose2D
       const int32_t c = j * w + i;
       return cellFactor(c) < 0.0 || (costs[c] != Costmap::kUnknown && costs[c] > budget);
     });
-    if (blocked) return false;
-    const int steps = std::max(1, static_cast<int>(std::ceil(len / 0.25)));
-    for (int s = 1; s <= steps; ++s) {
-      const double t = static_cast<double>(s) / steps;
-      if (costmap.footprintInCollision({ax + t * (bx - ax), ay + t * (by - ay), th})) return false;
-    }
-    return true;
+    return !blocked && DrivablePath::straightFree(costmap, ax, ay, bx, by, reverse, move_margin);
   };
 
   // Merge the lattice runs into straight segments where they fit, keeping the
   // lattice's own moves (and turns) where no straight segment does.
-  std::vector<Pose2D>& path = r.path;
-  auto turnAt = [&](double x, double y, double from, double to, bool always) {
-    const double turn = std::fabs(wheelchair_hw::normalizeAngle(to - from));
-    if (turn < 1e-9 || (!always && turn <= o.spot_turn_rad)) return;
-    if (path.empty() || path.back().x != x || path.back().y != y || path.back().theta != from) path.push_back({x, y, from});
-    path.push_back({x, y, to});
-  };
-  auto driveTo = [&](double ax, double ay, double bx, double by) {
-    const double th = std::atan2(by - ay, bx - ax);
-    const double len = std::hypot(bx - ax, by - ay);
-    const int steps = std::max(1, static_cast<int>(std::ceil(len / o.waypoint_spacing_m)));
-    if (path.empty() || path.back().x != ax || path.back().y != ay) path.push_back({ax, ay, th});
-    else path.back().theta = th;
-    for (int s = 1; s <= steps; ++s) {
-      const double t = static_cast<double>(s) / steps;
-      path.push_back({ax + t * (bx - ax), ay + t * (by - ay), th});
-    }
-    r.length_m += len;
-  };
-  double heading = start.theta;
+  DrivablePath path(o.waypoint_spacing_m, o.spot_turn_rad);
+  path.start(start);
   std::size_t i = 0;
   const std::size_t last = stops.size() - 1;
   while (i < last) {
@@ -357,15 +385,18 @@ LatticePlanner::Result LatticePlanner::plan(const Costmap& costmap, const Pose2D
     std::size_t best = 0;
     double best_th = 0.0;
     uint8_t budget = a.cost;
-    for (std::size_t j = i + 1; j <= last; ++j) {
+    // Runs merge while the lattice moves the same way (forwards or backwards).
+    const bool reverse = stops[i + 1].reverse;
+    for (std::size_t j = i + 1; j <= last && stops[j].reverse == reverse; ++j) {
       const Stop& b = stops[j];
       budget = std::max(budget, b.cost);
       if (std::hypot(b.x - a.x, b.y - a.y) > o.max_segment_m) break;
-      const double th = std::atan2(b.y - a.y, b.x - a.x);
+      const double th = reverse ? std::atan2(a.y - b.y, a.x - b.x) : std::atan2(b.y - a.y, b.x - a.x);
       // Then the lattice's heading on arrival at b (at the goal: the goal's).
       const double leave = j == last ? goal.theta : b.headings.front();
-      if (turnFree(costmap, a.x, a.y, heading, th) && segmentFree(a.x, a.y, b.x, b.y, budget) &&
-          turnFree(costmap, b.x, b.y, th, leave)) {
+      if (DrivablePath::turnFree(costmap, a.x, a.y, path.heading(), th, turn_margin) &&
+          segmentFree(a.x, a.y, b.x, b.y, budget, reverse) &&
+          DrivablePath::turnFree(costmap, b.x, b.y, th, leave, turn_margin)) {
         best = j;
         best_th = th;
       } else if (best > 0) {
@@ -373,23 +404,19 @@ LatticePlanner::Result LatticePlanner::plan(const Costmap& costmap, const Pose2D
       }
     }
     if (best > 0) {
-      turnAt(a.x, a.y, heading, best_th, false);
-      driveTo(a.x, a.y, stops[best].x, stops[best].y);
-      heading = best_th;
+      path.turnTo(best_th, false);
+      path.moveTo(stops[best].x, stops[best].y, reverse);
       i = best;
       continue;
     }
     // The lattice's own turns here, then its move to the next position.
-    for (double th : a.headings) {
-      turnAt(a.x, a.y, heading, th, true);
-      heading = th;
-    }
-    driveTo(a.x, a.y, stops[i + 1].x, stops[i + 1].y);
-    heading = std::atan2(stops[i + 1].y - a.y, stops[i + 1].x - a.x);
+    for (double th : a.headings) path.turnTo(th, true);
+    path.moveTo(stops[i + 1].x, stops[i + 1].y, reverse);
     ++i;
   }
-  if (path.empty()) path.push_back(start);
-  path.push_back(goal);  // the controller turns to its heading there
+  path.finish(goal);  // the controller turns to its heading there
+  r.path = std::move(path.poses());
+  r.length_m = path.length();
   r.ok = true;
   r.time_s = now() - t0;
   return r;

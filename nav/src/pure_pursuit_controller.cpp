@@ -4,7 +4,7 @@
 #include <cmath>
 #include <stdexcept>
 
-#include "wheelchair_nav/lattice_planner.h"
+#include "wheelchair_nav/drivable_path.h"
 
 namespace wheelchair_nav {
 
@@ -54,7 +54,16 @@ PurePursuitController::PurePursuitController(Options options) : options_(options
   positive(o.spot_yaw_tolerance, "spot_yaw_tolerance");
 }
 
-void PurePursuitController::setPath(std::vector<Pose2D> path) {
+bool PurePursuitController::backwards(std::size_t i) const {
+  if (!with_reverse_ || path_.size() < 2) return false;
+  if (i + 1 >= path_.size()) i = path_.size() - 2;
+  const Pose2D& a = path_[i];
+  const Pose2D& b = path_[i + 1];
+  return (b.x - a.x) * std::cos(a.theta) + (b.y - a.y) * std::sin(a.theta) < -1e-9;
+}
+
+void PurePursuitController::setPath(std::vector<Pose2D> path, bool with_reverse) {
+  with_reverse_ = with_reverse;
   path_ = std::move(path);
   progress_ = 0;
   rotating_to_goal_ = false;
@@ -63,7 +72,11 @@ void PurePursuitController::setPath(std::vector<Pose2D> path) {
   turning_ = kNotTurning;
   auto samePlace = [](const Pose2D& a, const Pose2D& b) { return std::hypot(a.x - b.x, a.y - b.y) < 1e-6; };
   for (std::size_t i = 0; i + 1 < path_.size(); ++i) {
-    if (!samePlace(path_[i], path_[i + 1])) continue;
+    if (!samePlace(path_[i], path_[i + 1])) {
+      // A cusp: the chair stops here before going on the other way.
+      if (i > 0 && !samePlace(path_[i - 1], path_[i]) && backwards(i - 1) != backwards(i)) spot_turns_.push_back({i, i});
+      continue;
+    }
     std::size_t j = i + 1;
     while (j + 1 < path_.size() && samePlace(path_[j], path_[j + 1])) ++j;
     if (j + 1 < path_.size()) spot_turns_.push_back({i, j});  // a run ending at the goal is the goal's turn
@@ -93,7 +106,7 @@ bool PurePursuitController::turnOnTheSpot(const Pose2D& pose, const VelocityComm
   }
   const double target = path_[turning_].theta;
   const double error = wheelchair_hw::normalizeAngle(target - pose.theta);
-  if (costmap && !LatticePlanner::turnFree(*costmap, pose.x, pose.y, pose.theta, target)) {
+  if (costmap && !DrivablePath::turnFree(*costmap, pose.x, pose.y, pose.theta, target)) {
     out.status = Status::kBlocked;
     out.reason = "no room to turn on the spot";
     out.command = limitAcceleration({}, current, dt);
@@ -199,12 +212,20 @@ PurePursuitController::Output PurePursuitController::compute(const Pose2D& pose,
     ++target;
   }
   const Pose2D local = pose.between(path_[target]);
-  const double angle = std::atan2(local.y, local.x);
+  // Backing: angles from the chair's back.
+  const bool reverse = backwards(spot_ahead && progress_ == spot && progress_ > 0 ? progress_ - 1 : progress_);
+  const double angle = reverse ? std::atan2(-local.y, -local.x) : std::atan2(local.y, local.x);
   double to_spot = 1e9;
   if (spot_ahead) {
     to_spot = std::hypot(path_[spot].x - pose.x, path_[spot].y - pose.y);
     const Pose2D at_spot = pose.between(path_[spot]);
-    if (to_spot <= o.spot_tolerance_m || (to_spot <= 3.0 * o.spot_tolerance_m && at_spot.x <= 0.0)) {
+    const bool passed = reverse ? at_spot.x >= 0.0 : at_spot.x <= 0.0;
+    // Within the tolerance but with no room to turn yet (the turn may have
+    // been planned with none to spare): on to the point itself first.
+    const SpotTurn& turn = spot_turns_[next_spot_turn_];
+    const bool room = passed || !costmap || turn.last == turn.first ||
+                      DrivablePath::turnFree(*costmap, pose.x, pose.y, pose.theta, path_[turn.first + 1].theta);
+    if ((to_spot <= o.spot_tolerance_m && room) || (to_spot <= 3.0 * o.spot_tolerance_m && passed)) {
       progress_ = spot;
       turning_ = spot + 1;
       if (turnOnTheSpot(pose, current, dt, costmap, out)) return out;
@@ -237,10 +258,11 @@ PurePursuitController::Output PurePursuitController::compute(const Pose2D& pose,
       v = std::min(v, std::max(o.min_approach_velocity, o.desired_linear_velocity * approach / o.approach_distance_m));
     }
     // The angular limit caps the speed on a curve.
+    if (reverse) v = -v;
     double w = v * curvature;
     if (std::fabs(w) > o.max_angular_velocity) {
       w = std::copysign(o.max_angular_velocity, w);
-      v = std::fabs(curvature) > 1e-9 ? o.max_angular_velocity / std::fabs(curvature) : v;
+      v = std::fabs(curvature) > 1e-9 ? std::copysign(o.max_angular_velocity / std::fabs(curvature), v) : v;
     }
     wanted = {v, w};
   }
@@ -250,7 +272,7 @@ PurePursuitController::Output PurePursuitController::compute(const Pose2D& pose,
   if (costmap && arcCollides(pose, out.command, std::max(carrot, costmap->resolution()), *costmap)) {
     // Too near a wall to turn on the spot: turn on the tightest forward arc
     // instead, when that is clear for a while (it leads away from the wall).
-    if (on_the_spot) {
+    if (on_the_spot && !reverse) {
       const double w = std::copysign(o.max_angular_velocity, angle);
       const VelocityCommand arc = limitAcceleration({o.max_angular_velocity * o.regulated_min_radius_m, w}, current, dt);
       if (!arcCollides(pose, arc, 0.5, *costmap)) {

@@ -1,8 +1,9 @@
 // The lattice planner on hand-made maps: a path through a door the chair must
 // turn into from a corridor, made only of moves a differential drive can make
 // (straight along the heading, turns on the spot), clear of walls all along;
-// the same path every time; clear reasons for goals it cannot reach. And the
-// controller driving the simulated chair along such a path through the door.
+// backing out of a dead end; the same path every time; clear reasons for
+// goals it cannot reach. And the controller driving the simulated chair along
+// such paths.
 #include <gtest/gtest.h>
 
 #include <cmath>
@@ -12,6 +13,7 @@
 
 #include "wheelchair_hw/occupancy_grid.h"
 #include "wheelchair_nav/costmap.h"
+#include "wheelchair_nav/drivable_path.h"
 #include "wheelchair_nav/lattice_planner.h"
 #include "wheelchair_nav/pure_pursuit_controller.h"
 #include "wheelchair_sim/grid_world.h"
@@ -57,7 +59,7 @@ void expectDrivable(const Costmap& cm, const std::vector<Pose2D>& path) {
     const Pose2D& b = path[i];
     const double step = std::hypot(b.x - a.x, b.y - a.y);
     if (step < 1e-9) {
-      EXPECT_TRUE(LatticePlanner::turnFree(cm, a.x, a.y, a.theta, b.theta)) << "turn at pose " << i;
+      EXPECT_TRUE(DrivablePath::turnFree(cm, a.x, a.y, a.theta, b.theta)) << "turn at pose " << i;
     } else {
       EXPECT_LE(step, 0.05 + 1e-9) << "pose " << i;
       EXPECT_NEAR(wheelchair_hw::normalizeAngle(std::atan2(b.y - a.y, b.x - a.x) - a.theta), 0.0, 1e-9)
@@ -84,7 +86,6 @@ TEST(LatticePlanner, TurnsFromTheCorridorIntoTheDoor) {
     if (p.y > 1.9 && p.y < 2.0) {
       through_door = true;
       EXPECT_NEAR(p.x, 5.425, 0.06);
-      EXPECT_NEAR(p.theta, M_PI / 2, 0.15);
     }
     if (i > 0 && std::hypot(p.x - r.path[i - 1].x, p.y - r.path[i - 1].y) < 1e-9) turns = true;
   }
@@ -120,22 +121,25 @@ TEST(LatticePlanner, ADoorTooNarrowForTheChairHasNoPath) {
   EXPECT_TRUE(r.path.empty());
 }
 
-// A passage 0.76 m wide running at 0.95 rad (between two lattice headings)
-// into a room: the chair in it, facing along it, cannot turn to any lattice
-// heading, so the path first goes straight ahead into the room.
+// A passage 0.72 m wide running at 0.88 rad (between the lattice headings
+// 0.79 and 0.98) into a room: the chair in it, facing along it, cannot turn
+// to any lattice heading, so the path first goes straight ahead into the room.
 TEST(LatticePlanner, DrivesStraightOutOfAPassageWhereItCannotTurn) {
+  const double along_passage = 0.88;
   OccupancyGrid g(200, 160, kRes, 0.0, 0.0, OccupancyGrid::kOccupied);
   fill(g, 0.1, 3.5, 9.9, 7.9, OccupancyGrid::kFree);
-  const double ux = std::cos(0.95), uy = std::sin(0.95);
+  const double ux = std::cos(along_passage), uy = std::sin(along_passage);
   for (int y = 0; y < g.height(); ++y) {
     for (int x = 0; x < g.width(); ++x) {
       const double px = (x + 0.5) * kRes - 2.0, py = (y + 0.5) * kRes - 0.5;
       const double along = px * ux + py * uy, across = -px * uy + py * ux;
-      if (along >= 0.0 && along <= 3.9 && std::fabs(across) <= 0.38) g.set(x, y, OccupancyGrid::kFree);
+      if (along >= 0.0 && along <= 4.2 && std::fabs(across) <= 0.36) g.set(x, y, OccupancyGrid::kFree);
     }
   }
   const Costmap cm(g);
-  const Pose2D start{2.0 + 3.44 * ux, 0.5 + 3.44 * uy, 0.95};
+  // The chair's back 0.5 m in the passage, its front 0.4 m short of the room (y = 3.5).
+  const double t = (3.5 - 0.5) / uy - 0.7 - 0.4;
+  const Pose2D start{2.0 + t * ux, 0.5 + t * uy, along_passage};
   ASSERT_FALSE(cm.footprintInCollision(start));
   const Pose2D goal{1.5, 5.5, M_PI};
   LatticePlanner::Options no_run_up;
@@ -149,11 +153,74 @@ TEST(LatticePlanner, DrivesStraightOutOfAPassageWhereItCannotTurn) {
   // Straight ahead, still facing along the passage (a small turn it has room
   // for aside), until it is out in the room.
   double run_up = 0.0;
-  for (std::size_t i = 1; i < r.path.size() && std::fabs(r.path[i].theta - 0.95) < 0.05; ++i) {
+  for (std::size_t i = 1; i < r.path.size() && std::fabs(r.path[i].theta - along_passage) < 0.05; ++i) {
     run_up = std::hypot(r.path[i].x - start.x, r.path[i].y - start.y);
   }
-  EXPECT_GT(run_up, 0.25);
+  EXPECT_GT(run_up, 0.4);
   EXPECT_DOUBLE_EQ(r.path.back().x, goal.x);
+}
+
+// A room with a dead-end passage 0.8 m wide off it: the chair at the end of
+// the passage, facing the end, cannot turn anywhere in it.
+OccupancyGrid roomWithDeadEnd() {
+  OccupancyGrid g(160, 90, kRes, 0.0, 0.0, OccupancyGrid::kOccupied);
+  fill(g, 0.1, 0.1, 4.0, 4.4, OccupancyGrid::kFree);
+  fill(g, 4.0, 1.6, 7.0, 2.4, OccupancyGrid::kFree);
+  return g;
+}
+
+TEST(LatticePlanner, BacksOutOfADeadEnd) {
+  const Costmap cm(roomWithDeadEnd());
+  const Pose2D start{6.0, 2.0, 0.0}, goal{2.0, 3.2, M_PI / 2};
+  LatticePlanner::Options forwards_only;
+  forwards_only.allow_reverse = false;
+  const LatticePlanner::Result stuck = LatticePlanner(forwards_only).plan(cm, start, goal);
+  EXPECT_FALSE(stuck.ok);
+  EXPECT_NE(stuck.reason.find("no path"), std::string::npos) << stuck.reason;
+  const LatticePlanner::Result r = LatticePlanner().plan(cm, start, goal);
+  ASSERT_TRUE(r.ok) << r.reason;
+  // Every pose fits, and the chair backs (faces away from its move) until it is out in the room.
+  double backed = 0.0;
+  for (std::size_t i = 0; i < r.path.size(); ++i) {
+    ASSERT_FALSE(cm.footprintInCollision(r.path[i])) << "pose " << i;
+    if (i == 0) continue;
+    const Pose2D& a = r.path[i - 1];
+    const Pose2D& b = r.path[i];
+    const double along = (b.x - a.x) * std::cos(a.theta) + (b.y - a.y) * std::sin(a.theta);
+    if (along < -1e-9) backed += -along;
+  }
+  EXPECT_GT(backed, 6.0 - 4.0);
+}
+
+TEST(LatticePlanner, TheControllerBacksOutAlongItsPath) {
+  const OccupancyGrid map = roomWithDeadEnd();
+  const Costmap cm(map);
+  const Pose2D start{6.0, 2.0, 0.0}, goal{2.0, 3.2, M_PI / 2};
+  const LatticePlanner::Result plan = LatticePlanner().plan(cm, start, goal);
+  ASSERT_TRUE(plan.ok) << plan.reason;
+  auto world = std::make_shared<wheelchair_sim::GridWorld>("dead end", map);
+  wheelchair_sim::Simulation::Options so;
+  so.start = start;
+  wheelchair_sim::Simulation sim(world, wheelchair_hw::WheelchairModel(), {},
+                                 wheelchair_sim::OdometryNoise::create("none"), so);
+  PurePursuitController controller(PurePursuitController::Options::fromModel(wheelchair_hw::WheelchairModel()));
+  controller.setPath(plan.path, true);
+  bool reached = false;
+  double slowest = 0.0;
+  const double dt = 0.05;
+  for (double t = 0.0; t < 120.0 && !reached; t += dt) {
+    const PurePursuitController::Output out = controller.compute(sim.groundTruth(), sim.velocity(), dt, &cm);
+    ASSERT_NE(out.status, PurePursuitController::Status::kBlocked) << out.reason << " at t " << t;
+    reached = out.status == PurePursuitController::Status::kGoalReached;
+    slowest = std::min(slowest, out.command.linear);
+    EXPECT_GE(out.command.linear, -0.4 - 1e-9);
+    for (int i = 0; i < 5; ++i) sim.step(out.command);
+  }
+  const Pose2D end = sim.groundTruth();
+  EXPECT_TRUE(reached) << "ended at " << end.x << ", " << end.y;
+  EXPECT_LT(slowest, -0.1);  // it backed up
+  EXPECT_EQ(sim.collisions(), 0);
+  EXPECT_LT(std::hypot(end.x - goal.x, end.y - goal.y), 0.2 + 0.02);
 }
 
 TEST(LatticePlanner, BadGoalsAndPosesGiveReasons) {
@@ -175,6 +242,9 @@ TEST(LatticePlanner, BadGoalsAndPosesGiveReasons) {
   EXPECT_THROW(LatticePlanner{bad}, std::invalid_argument);
   bad = {};
   bad.unknown_cost = 300;
+  EXPECT_THROW(LatticePlanner{bad}, std::invalid_argument);
+  bad = {};
+  bad.reverse_cost_factor = 0.5;
   EXPECT_THROW(LatticePlanner{bad}, std::invalid_argument);
 }
 

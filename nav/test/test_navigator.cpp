@@ -173,6 +173,27 @@ TEST(Navigator, FallsBackToTheLatticePathWhenOmplRunsOutOfTime) {
   EXPECT_EQ(r.collisions, 0);
 }
 
+TEST(Navigator, AbortsWithoutRecoveringWhenTheGoalTurnsOutToBeInAnObstacle) {
+  // As an exploration goal at the edge of the map may: 3 s in, an obstacle
+  // shows up where the goal is; the next replan aborts the goal.
+  const OccupancyGrid map = room(1.4);
+  Costmap costmap(map);
+  Navigator::Options o;
+  o.replan_interval_s = 2.0;
+  Navigator nav(o);
+  const Pose2D goal{10.0, 6.0, M_PI / 2};
+  bool marked = false;
+  const Outcome r = navigate(map, costmap, nav, {2.0, 2.0, 0.0}, goal, 60.0, [&](double t, Costmap& c) {
+    if (t < 3.0 || marked) return;
+    marked = true;
+    c.markPoints({{goal.x, goal.y}, {goal.x + 0.05, goal.y}, {goal.x, goal.y + 0.05}});
+  });
+  EXPECT_EQ(r.state, Navigator::State::kAborted);
+  EXPECT_NE(r.reason.find("the goal is in an obstacle now"), std::string::npos) << r.reason;
+  EXPECT_EQ(r.recoveries, 0);
+  EXPECT_LT(r.time_s, 3.0 + o.replan_interval_s + 0.5);
+}
+
 TEST(Navigator, APeriodicReplanThatRunsOutOfTimeKeepsThePath) {
   // Every replan while following times out (the goal plan does not): the
   // chair keeps its path to the goal instead of starting recoveries.

@@ -80,7 +80,21 @@ TEST(OmplPlanner, ThroughADoorTheChairFits) {
     for (const Pose2D& p : r.path) through = through || (std::fabs(p.x - 6.0) < 0.1 && std::fabs(p.y - 4.0) < 0.3);
     EXPECT_TRUE(through);
     EXPECT_GT(r.length_m, std::hypot(8.0, 4.0) - 1e-6);
+    // As the chair drives it: every pose faces its move, or turns on the spot.
+    EXPECT_TRUE(r.drivable);
+    for (std::size_t i = 1; i < r.path.size(); ++i) {
+      const Pose2D& a = r.path[i - 1];
+      const Pose2D& b = r.path[i];
+      if (std::hypot(b.x - a.x, b.y - a.y) < 1e-9) continue;
+      EXPECT_NEAR(wheelchair_hw::normalizeAngle(std::atan2(b.y - a.y, b.x - a.x) - a.theta), 0.0, 1e-9) << "pose " << i - 1;
+    }
   }
+  // Off, the SE(2) path as OMPL gives it.
+  OmplPlanner::Options o;
+  o.drivable = false;
+  const OmplPlanner::Result se2 = OmplPlanner(o).plan(costmap, start, goal);
+  expectValidPath(costmap, se2, start, goal);
+  EXPECT_FALSE(se2.drivable);
 }
 
 TEST(OmplPlanner, CurvatureLimitedSpaces) {

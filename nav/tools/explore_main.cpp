@@ -4,7 +4,7 @@
 // against the ground truth, CPU and memory). Exit 2 on bad input.
 //
 //   explore [--world NAME] [--slam BACKEND] [--slam-config YAML] [--time-limit S]
-//           [--seed N] [--planner grid|ompl] [--plan-time S] [--replan-time S] [--guide-fallback on|off]
+//           [--seed N] [--planner grid|ompl|lattice] [--plan-time S] [--replan-time S] [--guide-fallback on|off]
 //           [--lattice-fallback on|off]
 //           [--max-range M] [--sensors YAML]
 //           [--potential-scale K] [--gain-scale K] [--min-frontier-size M] [--out DIR]
@@ -150,8 +150,9 @@ int main(int argc, char** argv) {
         if (v != "on" && v != "off") throw wheelchair_hw::UsageError("--lattice-fallback: on or off");
         o.navigator.lattice_fallback = v == "on";
       } else if (k == "--planner") {
-        if (v != "grid" && v != "ompl") throw wheelchair_hw::UsageError("--planner: grid or ompl");
+        if (v != "grid" && v != "ompl" && v != "lattice") throw wheelchair_hw::UsageError("--planner: grid, ompl or lattice");
         o.navigator.use_grid_planner = v == "grid";
+        o.navigator.use_lattice_planner = v == "lattice";
       } else if (k == "--out") out = v;
       else throw wheelchair_hw::UsageError("unknown option " + k);
     }

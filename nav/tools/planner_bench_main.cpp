@@ -2,10 +2,10 @@
 // (default: the Intel lab). Pairs are free poses with random headings whose
 // footprint fits, and which are surely feasible for the footprint (see below). For each OMPL
 // algorithm: the share solved within the time limit, and the times; the grid
-// A* and Dijkstra beside them. Prints one JSON line per planner.
+// A* and Dijkstra and the lattice planner beside them. Prints one JSON line per planner.
 //
 //   planner_bench [--world NAME|YAML] [--pairs N] [--seed S] [--time-limit S]
-//                 [--algorithms informed_rrt_star,rrt_star,prm_star]
+//                 [--algorithms informed_rrt_star,rrt_star,prm_star] [--feasible grid|lattice]
 #include <algorithm>
 #include <chrono>
 #include <cmath>
@@ -20,6 +20,7 @@
 #include "wheelchair_hw/usage_error.h"
 #include "wheelchair_nav/costmap.h"
 #include "wheelchair_nav/grid_planner.h"
+#include "wheelchair_nav/drivable_path.h"
 #include "wheelchair_nav/lattice_planner.h"
 #include "wheelchair_nav/ompl_planner.h"
 #include "wheelchair_sim/world_loader.h"
@@ -37,6 +38,10 @@ struct Arguments {
   unsigned seed = 1;
   double time_limit = 0.5;
   std::vector<std::string> algorithms{"informed_rrt_star", "rrt_star", "prm_star"};
+  // Which pairs count as feasible: "grid" (the grid path with the chair facing
+  // along it fits) or "lattice" (the lattice planner finds a path in 5 s: any
+  // pose pair a chair that turns on the spot and backs up can drive between).
+  std::string feasible = "grid";
 };
 
 Arguments parse(int argc, char** argv) {
@@ -55,6 +60,9 @@ Arguments parse(int argc, char** argv) {
     } else if (k == "--time-limit") {
       a.time_limit = std::atof(v.c_str());
       if (!(a.time_limit > 0.0)) throw wheelchair_hw::UsageError("--time-limit: must be > 0");
+    } else if (k == "--feasible") {
+      if (v != "grid" && v != "lattice") throw wheelchair_hw::UsageError("--feasible: grid or lattice");
+      a.feasible = v;
     } else if (k == "--algorithms") {
       a.algorithms.clear();
       std::stringstream ss(v);
@@ -130,9 +138,14 @@ int main(int argc, char** argv) {
   // the spot from the start heading onto it and from it to the goal heading.
   const GridPlanner astar;
   auto turnIsFree = [&](double x, double y, double from, double to) {
-    return wheelchair_nav::LatticePlanner::turnFree(costmap, x, y, from, to);
+    return wheelchair_nav::DrivablePath::turnFree(costmap, x, y, from, to);
   };
+  wheelchair_nav::LatticePlanner::Options certify_options;
+  certify_options.time_limit_s = 5.0;
+  certify_options.allow_unknown = false;
+  const wheelchair_nav::LatticePlanner certify(certify_options);
   auto surelyFeasible = [&](const Pose2D& s, const Pose2D& g) {
+    if (args.feasible == "lattice") return certify.plan(costmap, s, g).ok;
     const GridPlanner::Result r = astar.plan(costmap, s, g);
     if (!r.ok || r.path.size() < 3) return false;
     std::vector<Pose2D> along = r.path;
@@ -156,8 +169,8 @@ int main(int argc, char** argv) {
     ++connected;
     if (surelyFeasible(s, g)) pairs.emplace_back(s, g);
   }
-  std::fprintf(stderr, "planner_bench: %s, %zu surely feasible pairs (%d drawn, %d connected on the grid)\n",
-               file.c_str(), pairs.size(), tries, connected);
+  std::fprintf(stderr, "planner_bench: %s, %zu surely feasible pairs (%s; %d drawn, %d connected on the grid)\n",
+               file.c_str(), pairs.size(), args.feasible.c_str(), tries, connected);
 
   for (const char* name : {"grid_astar", "grid_dijkstra"}) {
     GridPlanner::Options o;

@@ -8,12 +8,13 @@
 
 namespace wheelchair_nav {
 
-// A planner for a chair that drives along its heading and turns on the spot:
-// A* over (cell, one of 16 headings) with the footprint checked in every
-// state and swept through every turn, guided by the grid distance to the
-// goal. Its path is straight runs with the heading along them and turns on
-// the spot between them (consecutive poses at one position), which is what
-// gets a long chair through a door it must turn into. Deterministic.
+// A planner for a chair that drives along its heading, backs up and turns on
+// the spot: A* over (cell, one of 32 headings) with the footprint checked in
+// every state and swept through every turn, guided by the grid distance to
+// the goal. Its path is straight runs with the heading along them (forwards
+// or backwards) and turns on the spot between them (consecutive poses at one
+// position), which is what gets a long chair through a door it must turn
+// into, or out of a dead end. Deterministic.
 class LatticePlanner {
  public:
   struct Options {
@@ -24,7 +25,16 @@ class LatticePlanner {
     // Cost of turning on the spot (m per rad): the chair turns at 0.3 rad/s
     // and drives at 0.4 m/s.
     double rotation_cost_m = 0.5;
+    // Backing up, at this many times the cost of driving forwards (its
+    // LiDARs look ahead): what gets the chair out of a dead end or off a wall
+    // it is too close to to turn.
+    bool allow_reverse = true;
+    double reverse_cost_factor = 3.0;
     double time_limit_s = 0.5;
+    // The path keeps the footprint this far from obstacles (a controller
+    // follows it within a few centimetres); where no path does, one keeping it
+    // at the turns only, then one without (the three searches share the time).
+    double clearance_m = 0.04;
     // Weighted A*: the heuristic times this (1: the cheapest path on the lattice).
     double heuristic_weight = 1.5;
     // A chair that cannot turn where it stands may first drive straight ahead this far.
@@ -55,13 +65,14 @@ class LatticePlanner {
   // Never throws for bad poses: they give !ok with a reason.
   Result plan(const Costmap& costmap, const wheelchair_hw::Pose2D& start, const wheelchair_hw::Pose2D& goal) const;
 
-  // Whether turning on the spot at (x, y) from `from` to `to` (the shorter
-  // way) keeps the footprint clear, checked every few degrees.
-  static bool turnFree(const Costmap& costmap, double x, double y, double from, double to);
-
   const Options& options() const { return options_; }
 
  private:
+  // One A* search keeping the margins (m) at turns and on moves, until
+  // `deadline` (t0: when plan() began).
+  Result search(const Costmap& costmap, const wheelchair_hw::Pose2D& start, const wheelchair_hw::Pose2D& goal,
+                double turn_margin, double move_margin, double t0, double deadline) const;
+
   Options options_;
 };
 

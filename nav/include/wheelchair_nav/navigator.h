@@ -27,15 +27,18 @@ class Navigator {
     PurePursuitController::Options controller;
     OmplPlanner::Options planner;
     bool use_grid_planner = false;  // the grid A* instead of OMPL
+    bool use_lattice_planner = false;  // the lattice planner instead of OMPL (before use_grid_planner)
     GridPlanner::Options grid;
     // When OMPL runs out of time, follow the grid planner's path instead
     // (guarded by the controller's footprint check). Off: in Freiburg 079 it
     // led the chair into spots it could not leave more often than it helped.
     bool grid_fallback = false;
-    // When OMPL runs out of time, the lattice planner's path (straight runs
-    // and turns on the spot, the footprint checked all along): a narrow door
-    // that the chair must turn into is where OMPL runs out of time. A goal
-    // followed on such a path is replanned with the lattice planner too.
+    // When OMPL runs out of time, or its path is not one the chair can drive
+    // as planned (OmplPlanner::Result::drivable), the lattice planner's path
+    // (straight runs and turns on the spot, the footprint checked all along):
+    // a narrow door that the chair must turn into is where OMPL runs out of
+    // time. A goal followed on such a path is replanned with the lattice
+    // planner too.
     bool lattice_fallback = true;
     LatticePlanner::Options lattice;
     double replan_interval_s = 5.0;
@@ -139,6 +142,9 @@ class Navigator {
   Output abort(const std::string& why, const wheelchair_hw::VelocityCommand& velocity, double dt);
   Output startRecovery(const wheelchair_hw::Pose2D& pose, double now, const wheelchair_hw::VelocityCommand& velocity,
                        double dt, const Costmap& costmap, const std::string& why);
+  // A replan failed: abort when the goal itself is in an obstacle now, else recover.
+  Output planFailed(const wheelchair_hw::Pose2D& pose, double now, const wheelchair_hw::VelocityCommand& velocity,
+                    double dt, const Costmap& costmap, const std::string& why);
   wheelchair_hw::VelocityCommand brake(const wheelchair_hw::VelocityCommand& velocity, double dt) const;
 
   Options options_;
@@ -157,6 +163,8 @@ class Navigator {
   wheelchair_hw::Pose2D progress_pose_;
   double progress_time_ = 0.0;
   double best_yaw_error_ = 1e9;  // at the goal's position
+  double spot_target_ = 0.0;     // of the controller's turn on the spot
+  double best_spot_error_ = 1e9;
   wheelchair_hw::VelocityCommand last_command_;
   bool have_last_command_ = false;
   int recoveries_ = 0;

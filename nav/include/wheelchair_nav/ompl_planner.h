@@ -52,6 +52,12 @@ class OmplPlanner {
     // collision-free for the footprint. Checked before the search, within the
     // time limit. Narrow doors are where OMPL runs out of time.
     bool guide_fallback = true;
+    // On SE(2): the solution as the chair drives it (straight runs facing
+    // along, turns on the spot at the simplified path's vertices) when all of
+    // that is clear (Result::drivable); else the SE(2) path as it is, whose
+    // poses may turn while moving sideways.
+    bool drivable = true;
+    double spot_turn_rad = 0.2;  // smaller turns at vertices are left to the controller
   };
 
   struct Result {
@@ -63,6 +69,7 @@ class OmplPlanner {
     double first_solution_s = -1;  // when the planner first had a solution
     bool timed_out = false;   // the search found no path within the time limit
     bool from_guide = false;  // ok with the checked grid path (guide_fallback)
+    bool drivable = false;    // ok with straight runs and turns on the spot (Options::drivable)
   };
 
   // Throws std::invalid_argument naming a bad option.

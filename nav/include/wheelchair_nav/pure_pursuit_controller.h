@@ -16,7 +16,8 @@ namespace wheelchair_nav {
 // collision the live costmap shows on the arc ahead. Honours the chair's
 // velocity and acceleration limits. Where the path turns on the spot (poses
 // at one position, as LatticePlanner gives them), the chair drives to that
-// point and turns through their headings there before going on.
+// point and turns through their headings there before going on; it backs
+// along the moves a pose faces away from, when asked to.
 class PurePursuitController {
  public:
   struct Options {
@@ -66,8 +67,11 @@ class PurePursuitController {
   PurePursuitController() : PurePursuitController(Options()) {}
   explicit PurePursuitController(Options options);
 
-  // A new path (map frame); the last pose is the goal. Resets the progress along it.
-  void setPath(std::vector<wheelchair_hw::Pose2D> path);
+  // A new path (map frame); the last pose is the goal. Resets the progress
+  // along it. with_reverse: where a pose faces away from its move, the chair
+  // backs along it (stopping where the path turns from forwards to backwards);
+  // off, it turns round to drive every move forwards.
+  void setPath(std::vector<wheelchair_hw::Pose2D> path, bool with_reverse = false);
   const std::vector<wheelchair_hw::Pose2D>& path() const { return path_; }
   void clear();
 
@@ -81,6 +85,8 @@ class PurePursuitController {
   bool rotatingToGoal() const { return rotating_to_goal_; }
   // Turning on the spot at one of the path's turns.
   bool turningOnTheSpot() const { return turning_ != kNotTurning; }
+  // The heading it is turning to then.
+  double spotTurnTarget() const { return turning_ < path_.size() ? path_[turning_].theta : 0.0; }
 
  private:
   wheelchair_hw::VelocityCommand limitAcceleration(const wheelchair_hw::VelocityCommand& wanted,
@@ -101,7 +107,10 @@ class PurePursuitController {
   std::vector<wheelchair_hw::Pose2D> path_;
   std::size_t progress_ = 0;  // index of the path pose nearest the chair, never moving back
   bool rotating_to_goal_ = false;
-  std::vector<SpotTurn> spot_turns_;  // in path order, the goal's own excluded
+  bool backwards(std::size_t i) const;  // the move from pose i on is backwards
+
+  bool with_reverse_ = false;
+  std::vector<SpotTurn> spot_turns_;  // in path order, the goal's own excluded; also the cusps (first == last)
   std::size_t next_spot_turn_ = 0;
   std::size_t turning_ = kNotTurning;  // path index of the heading being turned to
 };

@@ -74,7 +74,7 @@ Navigator::Plan Navigator::planGoal(const Pose2D& goal, const Pose2D& pose, cons
 Navigator::Plan Navigator::planWith(const Pose2D& goal, const Pose2D& pose, const Costmap& costmap, bool periodic,
                                     bool lattice_only) const {
   Plan p;
-  if (lattice_only) return latticePlan(goal, pose, costmap);
+  if (lattice_only || options_.use_lattice_planner) return latticePlan(goal, pose, costmap);
   if (options_.use_grid_planner) {
     GridPlanner::Result r = grid_.plan(costmap, pose, goal);
     p.ok = r.ok;
@@ -87,6 +87,12 @@ Navigator::Plan Navigator::planWith(const Pose2D& goal, const Pose2D& pose, cons
   p.reason = r.reason;
   p.timed_out = r.timed_out && !r.ok;
   p.path = std::move(r.path);
+  if (p.ok && !r.drivable && !r.from_guide && options_.lattice_fallback) {
+    // OMPL's SE(2) path would turn the chair while it moves sideways: the
+    // lattice's, which it can drive as planned, when there is one.
+    Plan l = latticePlan(goal, pose, costmap);
+    if (l.ok) return l;
+  }
   if (p.ok || !r.timed_out) return p;
   if (options_.lattice_fallback) {
     Plan l = latticePlan(goal, pose, costmap);
@@ -113,7 +119,7 @@ bool Navigator::plan(const Pose2D& pose, double now, const Costmap& costmap, std
     return false;
   }
   on_lattice_path_ = p.from_lattice;
-  controller_.setPath(std::move(p.path));
+  controller_.setPath(std::move(p.path), p.from_lattice);
   return true;
 }
 
@@ -134,6 +140,7 @@ bool Navigator::setGoal(const Pose2D& goal, const Pose2D& pose, double now, cons
   progress_pose_ = pose;
   progress_time_ = now;
   best_yaw_error_ = 1e9;
+  best_spot_error_ = 1e9;
   have_last_command_ = false;
   last_plan_ = now;
   last_plan_timed_out_ = plan.timed_out;
@@ -145,7 +152,7 @@ bool Navigator::setGoal(const Pose2D& goal, const Pose2D& pose, double now, cons
     return false;
   }
   on_lattice_path_ = plan.from_lattice;
-  controller_.setPath(plan.path);
+  controller_.setPath(plan.path, plan.from_lattice);
   state_ = State::kFollowing;
   reason_.clear();
   return true;
@@ -202,11 +209,28 @@ Navigator::Output Navigator::startRecovery(const Pose2D& pose, double now, const
   return out;
 }
 
+Navigator::Output Navigator::planFailed(const Pose2D& pose, double now, const VelocityCommand& velocity, double dt,
+                                        const Costmap& costmap, const std::string& why) {
+  // A goal that the growing map now shows in an obstacle: no recovery brings the chair there.
+  if (costmap.footprintInCollision(goal_)) return abort("the goal is in an obstacle now: " + why, velocity, dt);
+  return startRecovery(pose, now, velocity, dt, costmap, why);
+}
+
 bool Navigator::madeProgress(const Pose2D& pose) {
   if (std::hypot(pose.x - progress_pose_.x, pose.y - progress_pose_.y) >= options_.progress_distance_m) return true;
-  // A turn on the spot on the path (the controller turns one way to each heading).
+  // A turn on the spot on the path: progress is turning nearer the heading
+  // turned to (a new one counts too).
   if (controller_.turningOnTheSpot()) {
-    return std::fabs(wheelchair_hw::normalizeAngle(pose.theta - progress_pose_.theta)) >= options_.progress_angle;
+    const double target = controller_.spotTurnTarget();
+    const double error = std::fabs(wheelchair_hw::normalizeAngle(target - pose.theta));
+    if (std::fabs(wheelchair_hw::normalizeAngle(target - spot_target_)) > 1e-9 || best_spot_error_ > 1e8) {
+      spot_target_ = target;
+      best_spot_error_ = error;
+      return true;
+    }
+    if (error > best_spot_error_ - options_.progress_angle) return false;
+    best_spot_error_ = error;
+    return true;
   }
   if (!controller_.rotatingToGoal()) return false;
   const double yaw_error = std::fabs(wheelchair_hw::normalizeAngle(goal_.theta - pose.theta));
@@ -291,8 +315,9 @@ Navigator::Output Navigator::step(const Pose2D& pose, double pose_stamp, const V
     progress_pose_ = pose;
     progress_time_ = now;
     best_yaw_error_ = 1e9;
+    best_spot_error_ = 1e9;
     blocked_since_ = -1.0;
-    if (!plan(pose, now, costmap, why)) return startRecovery(pose, now, velocity, dt, costmap, why);
+    if (!plan(pose, now, costmap, why)) return planFailed(pose, now, velocity, dt, costmap, why);
     state_ = State::kFollowing;
   }
 
@@ -310,9 +335,9 @@ Navigator::Output Navigator::step(const Pose2D& pose, double pose_stamp, const V
       last_plan_timed_out_ = p.timed_out;
       if (p.ok) {
         on_lattice_path_ = p.from_lattice;
-        controller_.setPath(std::move(p.path));
+        controller_.setPath(std::move(p.path), p.from_lattice);
       } else if (!p.timed_out) {
-        return startRecovery(pose, now, velocity, dt, costmap, p.reason);
+        return planFailed(pose, now, velocity, dt, costmap, p.reason);
       }
     }
   } else if (now - last_plan_ >= options_.replan_interval_s && to_goal > options_.replan_min_distance_m &&
@@ -327,7 +352,7 @@ Navigator::Output Navigator::step(const Pose2D& pose, double pose_stamp, const V
     } else {
       std::string why;
       if (!plan(pose, now, costmap, why, true) && !last_plan_timed_out_) {
-        return startRecovery(pose, now, velocity, dt, costmap, why);
+        return planFailed(pose, now, velocity, dt, costmap, why);
       }
     }
   }
@@ -345,7 +370,7 @@ Navigator::Output Navigator::step(const Pose2D& pose, double pose_stamp, const V
       if (now - blocked_since_ >= options_.blocked_replan_s) {
         blocked_since_ = -1.0;
         std::string why;
-        if (!plan(pose, now, costmap, why)) return startRecovery(pose, now, velocity, dt, costmap, why);
+        if (!plan(pose, now, costmap, why)) return planFailed(pose, now, velocity, dt, costmap, why);
       }
       out.reason = c.reason;
       break;

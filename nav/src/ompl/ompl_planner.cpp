@@ -1,5 +1,6 @@
 #include "wheelchair_nav/ompl_planner.h"
 
+#include "wheelchair_nav/drivable_path.h"
 #include "wheelchair_nav/grid_planner.h"
 
 #include <ompl/base/PlannerTerminationCondition.h>
@@ -23,6 +24,7 @@ namespace wheelchair_nav {
 
 namespace ob = ompl::base;
 namespace og = ompl::geometric;
+using wheelchair_hw::Point2D;
 using wheelchair_hw::Pose2D;
 
 namespace {
@@ -355,6 +357,23 @@ OmplPlanner::Result OmplPlanner::plan(const Costmap& costmap, const Pose2D& star
   r.first_solution_s = first - t0;
   if (o.simplify) setup.simplifySolution(std::max(0.0, t0 + o.time_limit_s - now()));
   og::PathGeometric path = setup.getSolutionPath();
+  if (o.space == Space::kSE2 && o.drivable) {
+    std::vector<Point2D> vertices;
+    if (from.x != start.x || from.y != start.y) vertices.push_back({from.x, from.y});
+    for (std::size_t i = 1; i + 1 < path.getStateCount(); ++i) {
+      const auto* se2 = path.getState(i)->as<ob::SE2StateSpace::StateType>();
+      vertices.push_back({se2->getX(), se2->getY()});
+    }
+    if (DrivablePath::throughVertices(costmap, start, vertices, goal, o.waypoint_spacing_m, o.spot_turn_rad, r.path)) {
+      for (std::size_t i = 1; i < r.path.size(); ++i) {
+        r.length_m += std::hypot(r.path[i].x - r.path[i - 1].x, r.path[i].y - r.path[i - 1].y);
+      }
+      r.ok = true;
+      r.drivable = true;
+      r.time_s = now() - t0;
+      return r;
+    }
+  }
   const double length = path.length();
   const unsigned n = static_cast<unsigned>(std::ceil(length / o.waypoint_spacing_m)) + 1;
   path.interpolate(std::max(2u, n));

@@ -116,10 +116,11 @@ void MoveBaseNodelet::onInit() {
   ros::NodeHandle& pnh = getPrivateNodeHandle();
   Navigator::Options no;
   const std::string planner = pnh.param<std::string>("planner", "ompl");
-  if (planner != "ompl" && planner != "grid") {
-    NODELET_ERROR("MoveBase: ~planner: unknown value '%s' (ompl, grid); using ompl", planner.c_str());
+  if (planner != "ompl" && planner != "grid" && planner != "lattice") {
+    NODELET_ERROR("MoveBase: ~planner: unknown value '%s' (ompl, grid, lattice); using ompl", planner.c_str());
   }
   no.use_grid_planner = planner == "grid";
+  no.use_lattice_planner = planner == "lattice";
   const bool allow_unknown = pnh.param("allow_unknown", false);
   no.grid.allow_unknown = allow_unknown;
   no.planner.allow_unknown = allow_unknown;

@@ -1,0 +1,100 @@
+// Drivable paths: straight runs facing along and turns on the spot, built
+// through vertices only where the footprint stays clear.
+#include <gtest/gtest.h>
+
+#include <cmath>
+
+#include "wheelchair_hw/occupancy_grid.h"
+#include "wheelchair_nav/costmap.h"
+#include "wheelchair_nav/drivable_path.h"
+
+namespace wheelchair_nav {
+namespace {
+
+using wheelchair_hw::OccupancyGrid;
+using wheelchair_hw::Pose2D;
+
+// 10 x 6 m, walls all round and a wall at y = 3 with a 0.85 m door at x 5.0..5.85.
+OccupancyGrid roomWithDoor() {
+  OccupancyGrid g(200, 120, 0.05, 0.0, 0.0, OccupancyGrid::kFree);
+  for (int y = 0; y < 120; ++y) {
+    for (int x = 0; x < 200; ++x) {
+      const double cx = (x + 0.5) * 0.05;
+      const bool border = x < 2 || y < 2 || x >= 198 || y >= 118;
+      const bool wall = (y == 59 || y == 60) && !(cx > 5.0 && cx < 5.85);
+      if (border || wall) g.set(x, y, OccupancyGrid::kOccupied);
+    }
+  }
+  return g;
+}
+
+int spotTurns(const std::vector<Pose2D>& path) {
+  int n = 0;
+  for (std::size_t i = 1; i < path.size(); ++i) {
+    if (std::hypot(path[i].x - path[i - 1].x, path[i].y - path[i - 1].y) < 1e-9) ++n;
+  }
+  return n;
+}
+
+TEST(DrivablePath, ThroughTheDoorSquareOn) {
+  const Costmap cm(roomWithDoor());
+  const Pose2D start{1.0, 1.0, 0.0}, goal{5.425, 5.0, M_PI / 2};
+  std::vector<Pose2D> path;
+  ASSERT_TRUE(DrivablePath::throughVertices(cm, start, {{5.425, 1.5}}, goal, 0.05, 0.2, path));
+  EXPECT_DOUBLE_EQ(path.front().x, start.x);
+  EXPECT_DOUBLE_EQ(path.back().x, goal.x);
+  EXPECT_DOUBLE_EQ(path.back().y, goal.y);
+  EXPECT_DOUBLE_EQ(path.back().theta, goal.theta);
+  for (std::size_t i = 0; i < path.size(); ++i) {
+    ASSERT_FALSE(cm.footprintInCollision(path[i])) << "pose " << i;
+    if (i == 0) continue;
+    const Pose2D& a = path[i - 1];
+    const Pose2D& b = path[i];
+    const double step = std::hypot(b.x - a.x, b.y - a.y);
+    EXPECT_LE(step, 0.05 + 1e-9);
+    if (step > 1e-9) {
+      EXPECT_NEAR(wheelchair_hw::normalizeAngle(std::atan2(b.y - a.y, b.x - a.x) - a.theta), 0.0, 1e-9);
+    }
+  }
+  // The turn onto the first run is small (0.11 rad), left to the controller;
+  // at the vertex it turns on the spot, up through the door.
+  EXPECT_EQ(spotTurns(path), 1);
+}
+
+TEST(DrivablePath, NotThroughTheWallNorIntoTheDoorAtAnAngle) {
+  const Costmap cm(roomWithDoor());
+  const Pose2D goal{5.425, 5.0, M_PI / 2};
+  std::vector<Pose2D> path;
+  // Straight up from x = 2: through the wall.
+  EXPECT_FALSE(DrivablePath::throughVertices(cm, {2.0, 1.0, M_PI / 2}, {}, {2.0, 5.0, M_PI / 2}, 0.05, 0.2, path));
+  // Diagonally from the far corner into the door: the chair's side hits the frame.
+  EXPECT_FALSE(DrivablePath::throughVertices(cm, {1.0, 1.0, 0.0}, {}, goal, 0.05, 0.2, path));
+  EXPECT_TRUE(path.empty());
+}
+
+TEST(DrivablePath, TurnsOnTheSpotWhereThereIsRoom) {
+  const Costmap cm(roomWithDoor());
+  EXPECT_TRUE(DrivablePath::turnFree(cm, 2.0, 1.5, 0.0, M_PI));
+  EXPECT_TRUE(DrivablePath::turnFree(cm, 5.425, 3.0, M_PI / 2, M_PI / 2 + 0.05));
+  // In the doorway it cannot turn across.
+  EXPECT_FALSE(DrivablePath::turnFree(cm, 5.425, 3.0, M_PI / 2, 0.0));
+  EXPECT_TRUE(DrivablePath::straightFree(cm, 5.425, 1.5, 5.425, 4.5));
+  EXPECT_FALSE(DrivablePath::straightFree(cm, 5.2, 1.5, 5.2, 4.5));
+}
+
+TEST(DrivablePath, SmallTurnsAreLeftToTheController) {
+  DrivablePath b(0.05, 0.2);
+  b.start({0.0, 0.0, 0.0});
+  b.turnTo(0.1, false);  // small: no pose of its own
+  b.driveTo(1.0, 0.1);
+  EXPECT_EQ(spotTurns(b.poses()), 0);
+  b.turnTo(1.0, false);  // large: a turn on the spot
+  EXPECT_EQ(spotTurns(b.poses()), 1);
+  b.turnTo(1.1, true);   // small, but asked for
+  EXPECT_EQ(spotTurns(b.poses()), 2);
+  EXPECT_NEAR(b.length(), std::hypot(1.0, 0.1), 1e-12);
+  EXPECT_THROW(DrivablePath(0.0, 0.2), std::invalid_argument);
+}
+
+}  // namespace
+}  // namespace wheelchair_nav
