@@ -254,16 +254,6 @@ int Costmap::clearFootprint(const Pose2D& pose) {
       ++changed;
     }
   }
-  // And the cells the footprint's edge only touches, which footprintInCollision counts too.
-  visitFootprint<false>(pose, [&](std::size_t i) {
-    if (cellClass(map_[i], live_[i]) != 0) {
-      map_[i] = wheelchair_hw::OccupancyGrid::kFree;
-      live_[i] = 0;
-      pending_.add(static_cast<int>(i % static_cast<std::size_t>(width_)), static_cast<int>(i / static_cast<std::size_t>(width_)));
-      ++changed;
-    }
-    return false;
-  });
   refresh();
   return changed;
 }

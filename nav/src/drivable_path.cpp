@@ -87,8 +87,9 @@ bool DrivablePath::clear(const Costmap& costmap, const Pose2D& pose, double marg
 
 bool DrivablePath::turnFree(const Costmap& costmap, double x, double y, double from, double to, double margin) {
   const double turn = wheelchair_hw::normalizeAngle(to - from);
+  if (std::fabs(turn) < 1e-12) return true;
   const int steps = std::max(1, static_cast<int>(std::ceil(std::fabs(turn) / (3.0 * M_PI / 180.0))));
-  for (int s = 0; s <= steps; ++s) {
+  for (int s = 1; s <= steps; ++s) {
     if (!clear(costmap, {x, y, from + turn * s / steps}, margin)) return false;
   }
   return true;

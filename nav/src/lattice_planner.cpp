@@ -47,6 +47,10 @@ const Directions kDirections;
 
 double headingOf(int k) { return kDirections.heading[k]; }
 
+// A start that the costmap shows touching an obstacle may move this far
+// straight ahead or back unchecked, as OmplPlanner's start_escape_m does.
+constexpr double kStartTolerance_m = 0.1;
+
 double now() { return std::chrono::duration<double>(std::chrono::steady_clock::now().time_since_epoch()).count(); }
 
 bool finite(const Pose2D& p) { return std::isfinite(p.x) && std::isfinite(p.y) && std::isfinite(p.theta); }
@@ -256,7 +260,9 @@ LatticePlanner::Result LatticePlanner::search(const Costmap& costmap, const Pose
       const double d = sense * step * res;
       const Pose2D at{start.x + d * std::cos(start.theta), start.y + d * std::sin(start.theta), start.theta};
       int cx = 0, cy = 0;
-      if (!costmap.worldToCell(at.x, at.y, cx, cy) || costmap.footprintInCollision(at)) break;
+      if (!costmap.worldToCell(at.x, at.y, cx, cy)) break;
+      // The first few centimetres may still touch what the start pose touches.
+      if (step * res > kStartTolerance_m && costmap.footprintInCollision(at)) break;
       ahead.push_back(at);
       const double cost = step * res * (sense > 0 ? 1.0 : o.reverse_cost_factor);
       seed(at, static_cast<int32_t>(costmap.index(cx, cy)), cost, -1 - static_cast<int32_t>(ahead.size()));

@@ -271,20 +271,6 @@ TEST(Costmap, CellsUnderTheFootprintAreClearedAndTheMapPutsThemBack) {
   EXPECT_EQ(cm.clearFootprint({-50.0, -50.0, 0.0}), 0);  // off the map
 }
 
-TEST(Costmap, ACellTheFootprintsEdgeOnlyTouchesIsClearedToo) {
-  // A map wall cell whose centre lies just outside the footprint: the chair
-  // stands there (the simulator does not count it), yet footprintInCollision
-  // counts every cell the footprint touches, so the chair could not move.
-  OccupancyGrid g = freeGrid(100, 100);
-  fillRect(g, 40, 57, 60, 57, OccupancyGrid::kOccupied);  // a wall along row 57: y 2.85..2.90, centres 2.875
-  Costmap cm(g);
-  // The chair's left side at y = 2.53 + 0.325 = 2.855: inside row 57, short of its centres.
-  const wheelchair_hw::Pose2D touching{2.5, 2.53, 0.0};
-  ASSERT_TRUE(cm.footprintInCollision(touching));
-  EXPECT_GT(cm.clearFootprint(touching), 0);
-  EXPECT_FALSE(cm.footprintInCollision(touching));
-}
-
 TEST(Costmap, UnknownCanBeLethal) {
   Costmap::Options o;
   o.unknown_as = Costmap::UnknownAs::kLethal;

@@ -70,8 +70,7 @@ class Costmap {
 
   // Live layer. Non-finite and off-map points are ignored.
   void clearScans();
-  // Cells under the footprint at `pose` become free (those whose centres lie
-  // under it, and those its edge touches, as footprintInCollision counts them), map
+  // Cells whose centres lie under the footprint at `pose` become free, map
   // and scan marks alike: the chair stands there, so a lethal or unknown cell
   // under it is a map or scan error (costmap_2d's footprint clearing). A chair
   // "in collision" with such cells could neither move nor turn. Lasts until a

@@ -37,7 +37,9 @@ class DrivablePath {
   // every lethal cell (0: only clear).
   static bool clear(const Costmap& costmap, const wheelchair_hw::Pose2D& pose, double margin = 0.0);
   // Whether turning on the spot at (x, y) from `from` to `to` (the shorter
-  // way) keeps the footprint clear, checked every 3 degrees.
+  // way) keeps the footprint clear, checked every 3 degrees. The pose it
+  // turns from is not checked: the chair stands there (a map error, or a
+  // conservative cell test, may show it touching a wall it can turn away from).
   static bool turnFree(const Costmap& costmap, double x, double y, double from, double to, double margin = 0.0);
   // Whether driving straight from (ax, ay) to (bx, by) facing along (or
   // backing, facing away: reverse) keeps the footprint clear (checked every
