@@ -230,7 +230,7 @@ void Costmap::clearScans() {
   refresh();
 }
 
-int Costmap::clearFootprint(const Pose2D& pose) {
+int Costmap::clearFootprint(const Pose2D& pose, bool touched_too) {
   if (!std::isfinite(pose.x) || !std::isfinite(pose.y) || !std::isfinite(pose.theta)) return 0;
   const double reach = circumscribed_radius_;
   int cx0, cy0, cx1, cy1;
@@ -253,6 +253,18 @@ int Costmap::clearFootprint(const Pose2D& pose) {
       pending_.add(cx, cy);
       ++changed;
     }
+  }
+  if (touched_too) {
+    visitFootprint<false>(pose, [&](std::size_t i) {
+      if (cellClass(map_[i], live_[i]) != 0) {
+        map_[i] = wheelchair_hw::OccupancyGrid::kFree;
+        live_[i] = 0;
+        pending_.add(static_cast<int>(i % static_cast<std::size_t>(width_)),
+                     static_cast<int>(i / static_cast<std::size_t>(width_)));
+        ++changed;
+      }
+      return false;
+    });
   }
   refresh();
   return changed;

@@ -271,6 +271,21 @@ TEST(Costmap, CellsUnderTheFootprintAreClearedAndTheMapPutsThemBack) {
   EXPECT_EQ(cm.clearFootprint({-50.0, -50.0, 0.0}), 0);  // off the map
 }
 
+TEST(Costmap, ARecoveringChairClearsTheCellsItsEdgeTouches) {
+  OccupancyGrid g = freeGrid(100, 100);
+  fillRect(g, 40, 57, 60, 57, OccupancyGrid::kOccupied);  // a wall along row 57: y 2.85..2.90, centres 2.875
+  Costmap cm(g);
+  // The chair's left side at y = 2.53 + 0.325 = 2.855: inside row 57, short of its centres.
+  const wheelchair_hw::Pose2D touching{2.5, 2.53, 0.0};
+  ASSERT_TRUE(cm.footprintInCollision(touching));
+  EXPECT_EQ(cm.clearFootprint(touching), 0);  // no centre under the chair
+  EXPECT_TRUE(cm.footprintInCollision(touching));
+  EXPECT_GT(cm.clearFootprint(touching, true), 0);
+  EXPECT_FALSE(cm.footprintInCollision(touching));
+  cm.setMap(g);  // the next map puts it back
+  EXPECT_TRUE(cm.footprintInCollision(touching));
+}
+
 TEST(Costmap, UnknownCanBeLethal) {
   Costmap::Options o;
   o.unknown_as = Costmap::UnknownAs::kLethal;

@@ -74,8 +74,11 @@ class Costmap {
   // and scan marks alike: the chair stands there, so a lethal or unknown cell
   // under it is a map or scan error (costmap_2d's footprint clearing). A chair
   // "in collision" with such cells could neither move nor turn. Lasts until a
-  // setMap() with the cell still occupied. Returns how many changed.
-  int clearFootprint(const wheelchair_hw::Pose2D& pose);
+  // setMap() with the cell still occupied. touched_too: also the cells the
+  // footprint's edge only touches (which footprintInCollision counts), for a
+  // chair that is stuck (recovering): a map error there traps it, though a
+  // real wall there is one it touches. Returns how many changed.
+  int clearFootprint(const wheelchair_hw::Pose2D& pose, bool touched_too = false);
   void markPoints(const std::vector<wheelchair_hw::Point2D>& points);
   // Clears along every beam (from origin to its end, the hit cell excluded),
   // then marks the hits. Throws std::invalid_argument for a non-finite origin.

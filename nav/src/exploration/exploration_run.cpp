@@ -154,7 +154,8 @@ ExplorationRun::Result ExplorationRun::run() const {
       if (have_scan[i]) observations.push_back(Costmap::observationFromScan(pose, last_scans[i]));
     }
     costmap->replaceObservations(observations);
-    costmap->clearFootprint(pose);  // the chair stands there
+    // The chair stands there; a recovering chair may also be touching (a map error traps it).
+    costmap->clearFootprint(pose, navigator.state() == Navigator::State::kRecovering);
 
     const Navigator::State before = navigator.state();
     const Explorer::Decision d = explorer.update(map, *costmap, pose, t, has_goal ? before : Navigator::State::kIdle);

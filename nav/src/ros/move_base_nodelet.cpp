@@ -338,7 +338,8 @@ void MoveBaseNodelet::onTimer(const ros::TimerEvent&) {
     map_ = padToInclude(map_, pose.x, pose.y, margin);
     costmap_->setMap(map_);
   }
-  costmap_->clearFootprint(pose);  // the chair stands there
+  // The chair stands there; a recovering chair may also be touching (a map error traps it).
+  costmap_->clearFootprint(pose, navigator_->state() == Navigator::State::kRecovering);
   if (!has_goal_) {
     if (moving_) cmd_pub_.publish(geometry_msgs::Twist());
     moving_ = false;
