@@ -5,7 +5,7 @@
 //
 //   explore [--world NAME] [--slam BACKEND] [--slam-config YAML] [--time-limit S]
 //           [--seed N] [--planner grid|ompl|lattice] [--plan-time S] [--replan-time S] [--guide-fallback on|off]
-//           [--lattice-fallback on|off]
+//           [--lattice-fallback on|off] [--lattice-reverse on|off]
 //           [--max-range M] [--sensors YAML]
 //           [--potential-scale K] [--gain-scale K] [--min-frontier-size M] [--out DIR]
 //
@@ -14,6 +14,7 @@
 // --guide-fallback: OMPL out of time takes the grid path when the footprint fits
 // all along it (default on).
 // --lattice-fallback: then the lattice planner's path (default on).
+// --lattice-reverse: whether the lattice planner's paths may back up (default on).
 // --potential-scale, --gain-scale, --min-frontier-size: the frontier cost, as explore_lite's.
 //
 // With --out, DIR gets the SLAM map (map.yaml/.pgm, map.png), path.png (SLAM,
@@ -149,6 +150,9 @@ int main(int argc, char** argv) {
       } else if (k == "--lattice-fallback") {
         if (v != "on" && v != "off") throw wheelchair_hw::UsageError("--lattice-fallback: on or off");
         o.navigator.lattice_fallback = v == "on";
+      } else if (k == "--lattice-reverse") {
+        if (v != "on" && v != "off") throw wheelchair_hw::UsageError("--lattice-reverse: on or off");
+        o.navigator.lattice.allow_reverse = v == "on";
       } else if (k == "--planner") {
         if (v != "grid" && v != "ompl" && v != "lattice") throw wheelchair_hw::UsageError("--planner: grid, ompl or lattice");
         o.navigator.use_grid_planner = v == "grid";
