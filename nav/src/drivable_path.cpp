@@ -58,6 +58,12 @@ void DrivablePath::finish(const Pose2D& goal) {
   heading_ = goal.theta;
 }
 
+double DrivablePath::length(const std::vector<Pose2D>& path) {
+  double sum = 0.0;
+  for (std::size_t i = 1; i < path.size(); ++i) sum += std::hypot(path[i].x - path[i - 1].x, path[i].y - path[i - 1].y);
+  return sum;
+}
+
 bool DrivablePath::clear(const Costmap& costmap, const Pose2D& pose, double margin) {
   if (costmap.footprintInCollision(pose)) return false;
   if (margin <= 0.0) return true;

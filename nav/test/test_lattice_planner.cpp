@@ -10,6 +10,8 @@
 #include <limits>
 #include <memory>
 #include <stdexcept>
+#include <string>
+#include <vector>
 
 #include "wheelchair_hw/occupancy_grid.h"
 #include "wheelchair_nav/costmap.h"
@@ -66,6 +68,43 @@ void expectDrivable(const Costmap& cm, const std::vector<Pose2D>& path) {
           << "pose " << i - 1 << " does not face its move";
     }
   }
+}
+
+// Drives the simulated chair (no odometry noise, ground truth as the pose)
+// along `path` with the controller at 20 Hz for at most 120 s.
+struct Drive {
+  bool reached = false;
+  std::string blocked;  // the controller's reason, when it was blocked
+  bool turned_on_the_spot = false;
+  double slowest = 0.0;  // lowest linear command (m/s): negative when it backed up
+  Pose2D end;
+  int collisions = 0;
+};
+
+Drive driveAlong(const OccupancyGrid& map, const Costmap& cm, const std::vector<Pose2D>& path, bool with_reverse) {
+  auto world = std::make_shared<wheelchair_sim::GridWorld>("test", map);
+  wheelchair_sim::Simulation::Options so;
+  so.start = path.front();
+  wheelchair_sim::Simulation sim(world, wheelchair_hw::WheelchairModel(), {},
+                                 wheelchair_sim::OdometryNoise::create("none"), so);
+  PurePursuitController controller(PurePursuitController::Options::fromModel(wheelchair_hw::WheelchairModel()));
+  controller.setPath(path, with_reverse);
+  Drive d;
+  const double dt = 0.05;
+  for (double t = 0.0; t < 120.0 && !d.reached; t += dt) {
+    const PurePursuitController::Output out = controller.compute(sim.groundTruth(), sim.velocity(), dt, &cm);
+    if (out.status == PurePursuitController::Status::kBlocked) {
+      d.blocked = out.reason + " at t " + std::to_string(t);
+      break;
+    }
+    d.turned_on_the_spot = d.turned_on_the_spot || controller.turningOnTheSpot();
+    d.reached = out.status == PurePursuitController::Status::kGoalReached;
+    d.slowest = std::min(d.slowest, out.command.linear);
+    for (int i = 0; i < 5; ++i) sim.step(out.command);
+  }
+  d.end = sim.groundTruth();
+  d.collisions = sim.collisions();
+  return d;
 }
 
 TEST(LatticePlanner, TurnsFromTheCorridorIntoTheDoor) {
@@ -198,29 +237,13 @@ TEST(LatticePlanner, TheControllerBacksOutAlongItsPath) {
   const Pose2D start{6.0, 2.0, 0.0}, goal{2.0, 3.2, M_PI / 2};
   const LatticePlanner::Result plan = LatticePlanner().plan(cm, start, goal);
   ASSERT_TRUE(plan.ok) << plan.reason;
-  auto world = std::make_shared<wheelchair_sim::GridWorld>("dead end", map);
-  wheelchair_sim::Simulation::Options so;
-  so.start = start;
-  wheelchair_sim::Simulation sim(world, wheelchair_hw::WheelchairModel(), {},
-                                 wheelchair_sim::OdometryNoise::create("none"), so);
-  PurePursuitController controller(PurePursuitController::Options::fromModel(wheelchair_hw::WheelchairModel()));
-  controller.setPath(plan.path, true);
-  bool reached = false;
-  double slowest = 0.0;
-  const double dt = 0.05;
-  for (double t = 0.0; t < 120.0 && !reached; t += dt) {
-    const PurePursuitController::Output out = controller.compute(sim.groundTruth(), sim.velocity(), dt, &cm);
-    ASSERT_NE(out.status, PurePursuitController::Status::kBlocked) << out.reason << " at t " << t;
-    reached = out.status == PurePursuitController::Status::kGoalReached;
-    slowest = std::min(slowest, out.command.linear);
-    EXPECT_GE(out.command.linear, -0.4 - 1e-9);
-    for (int i = 0; i < 5; ++i) sim.step(out.command);
-  }
-  const Pose2D end = sim.groundTruth();
-  EXPECT_TRUE(reached) << "ended at " << end.x << ", " << end.y;
-  EXPECT_LT(slowest, -0.1);  // it backed up
-  EXPECT_EQ(sim.collisions(), 0);
-  EXPECT_LT(std::hypot(end.x - goal.x, end.y - goal.y), 0.2 + 0.02);
+  const Drive d = driveAlong(map, cm, plan.path, true);
+  EXPECT_EQ(d.blocked, "");
+  EXPECT_TRUE(d.reached) << "ended at " << d.end.x << ", " << d.end.y;
+  EXPECT_LT(d.slowest, -0.1);  // it backed up
+  EXPECT_GE(d.slowest, -0.4 - 1e-9);
+  EXPECT_EQ(d.collisions, 0);
+  EXPECT_LT(std::hypot(d.end.x - goal.x, d.end.y - goal.y), 0.2 + 0.02);
 }
 
 TEST(LatticePlanner, BadGoalsAndPosesGiveReasons) {
@@ -256,28 +279,12 @@ TEST(LatticePlanner, TheControllerDrivesItsPathThroughTheDoor) {
   const Pose2D start{1.0, 1.0, 0.0}, goal{5.425, 4.0, M_PI / 2};
   const LatticePlanner::Result plan = LatticePlanner().plan(cm, start, goal);
   ASSERT_TRUE(plan.ok) << plan.reason;
-
-  auto world = std::make_shared<wheelchair_sim::GridWorld>("corridor", map);
-  wheelchair_sim::Simulation::Options so;
-  so.start = start;
-  wheelchair_sim::Simulation sim(world, wheelchair_hw::WheelchairModel(), {},
-                                 wheelchair_sim::OdometryNoise::create("none"), so);
-  PurePursuitController controller(PurePursuitController::Options::fromModel(wheelchair_hw::WheelchairModel()));
-  controller.setPath(plan.path);
-  bool reached = false, turned_on_the_spot = false;
-  const double dt = 0.05;
-  for (double t = 0.0; t < 120.0 && !reached; t += dt) {
-    const PurePursuitController::Output out = controller.compute(sim.groundTruth(), sim.velocity(), dt, &cm);
-    ASSERT_NE(out.status, PurePursuitController::Status::kBlocked) << out.reason << " at t " << t;
-    turned_on_the_spot = turned_on_the_spot || controller.turningOnTheSpot();
-    reached = out.status == PurePursuitController::Status::kGoalReached;
-    for (int i = 0; i < 5; ++i) sim.step(out.command);
-  }
-  const Pose2D end = sim.groundTruth();
-  EXPECT_TRUE(reached) << "ended at " << end.x << ", " << end.y;
-  EXPECT_TRUE(turned_on_the_spot);
-  EXPECT_EQ(sim.collisions(), 0);
-  EXPECT_LT(std::hypot(end.x - goal.x, end.y - goal.y), 0.2 + 0.02);
+  const Drive d = driveAlong(map, cm, plan.path, false);
+  EXPECT_EQ(d.blocked, "");
+  EXPECT_TRUE(d.reached) << "ended at " << d.end.x << ", " << d.end.y;
+  EXPECT_TRUE(d.turned_on_the_spot);
+  EXPECT_EQ(d.collisions, 0);
+  EXPECT_LT(std::hypot(d.end.x - goal.x, d.end.y - goal.y), 0.2 + 0.02);
 }
 
 }  // namespace

@@ -33,6 +33,8 @@ class DrivablePath {
   double heading() const { return heading_; }
   double length() const { return length_; }
 
+  // The length of a path's positions (m).
+  static double length(const std::vector<wheelchair_hw::Pose2D>& path);
   // Whether the footprint at `pose` is clear, and keeps `margin` (m) from
   // every lethal cell (0: only clear).
   static bool clear(const Costmap& costmap, const wheelchair_hw::Pose2D& pose, double margin = 0.0);

@@ -343,9 +343,7 @@ OmplPlanner::Result OmplPlanner::plan(const Costmap& costmap, const Pose2D& star
         }
         r.path.push_back(b);
       }
-      for (std::size_t i = 1; i < r.path.size(); ++i) {
-        r.length_m += std::hypot(r.path[i].x - r.path[i - 1].x, r.path[i].y - r.path[i - 1].y);
-      }
+      r.length_m = DrivablePath::length(r.path);
       r.ok = true;
       r.from_guide = true;
       r.time_s = now() - t0;
@@ -365,9 +363,7 @@ OmplPlanner::Result OmplPlanner::plan(const Costmap& costmap, const Pose2D& star
       vertices.push_back({se2->getX(), se2->getY()});
     }
     if (DrivablePath::throughVertices(costmap, start, vertices, goal, o.waypoint_spacing_m, o.spot_turn_rad, r.path)) {
-      for (std::size_t i = 1; i < r.path.size(); ++i) {
-        r.length_m += std::hypot(r.path[i].x - r.path[i - 1].x, r.path[i].y - r.path[i - 1].y);
-      }
+      r.length_m = DrivablePath::length(r.path);
       r.ok = true;
       r.drivable = true;
       r.time_s = now() - t0;
@@ -383,9 +379,7 @@ OmplPlanner::Result OmplPlanner::plan(const Costmap& costmap, const Pose2D& star
     const auto* se2 = path.getState(i)->as<ob::SE2StateSpace::StateType>();
     r.path.push_back({se2->getX(), se2->getY(), wheelchair_hw::normalizeAngle(se2->getYaw())});
   }
-  for (std::size_t i = 1; i < r.path.size(); ++i) {
-    r.length_m += std::hypot(r.path[i].x - r.path[i - 1].x, r.path[i].y - r.path[i - 1].y);
-  }
+  r.length_m = DrivablePath::length(r.path);
   r.ok = true;
   r.time_s = now() - t0;
   return r;
