@@ -137,8 +137,10 @@ bool PurePursuitController::arcCollides(const Pose2D& pose, const VelocityComman
   double horizon = options_.collision_horizon_s;
   if (std::fabs(v.linear) > 1e-6) horizon = std::min(horizon, max_distance / std::fabs(v.linear));
   if (horizon <= 0.0) return false;
-  // Steps of about a cell along the arc (or a tenth of a radian turning on the spot).
-  const double step_len = std::max(std::fabs(v.linear) * horizon / costmap.resolution(), std::fabs(v.angular) * horizon / 0.1);
+  // Steps of about a cell along the arc, and of 3 degrees of turn (the
+  // footprint's front corners, 0.77 m out, move 4 cm in that).
+  const double step_len = std::max(std::fabs(v.linear) * horizon / costmap.resolution(),
+                                   std::fabs(v.angular) * horizon / (3.0 * M_PI / 180.0));
   const int steps = std::max(1, static_cast<int>(std::ceil(step_len)));
   for (int i = 1; i <= steps; ++i) {
     const double t = horizon * i / steps;
@@ -177,6 +179,13 @@ PurePursuitController::Output PurePursuitController::compute(const Pose2D& pose,
     const double yaw_error = wheelchair_hw::normalizeAngle(goal.theta - pose.theta);
     if (std::fabs(yaw_error) <= o.yaw_goal_tolerance) {
       out.status = Status::kGoalReached;
+      out.command = limitAcceleration({}, current, dt);
+      return out;
+    }
+    // No room to turn to the goal's heading: done where it is (turning would touch a wall).
+    if (costmap && !DrivablePath::turnFree(*costmap, pose.x, pose.y, pose.theta, goal.theta)) {
+      out.status = Status::kGoalReached;
+      out.reason = "no room to turn to the goal's heading";
       out.command = limitAcceleration({}, current, dt);
       return out;
     }

@@ -9,6 +9,7 @@
 #include <move_base_msgs/MoveBaseAction.h>
 #include <nav_msgs/OccupancyGrid.h>
 #include <nav_msgs/Odometry.h>
+#include <geometry_msgs/PoseStamped.h>
 #include <ros/ros.h>
 #include <ros/topic.h>
 #include <std_msgs/String.h>
@@ -128,6 +129,13 @@ TEST(ExploreSmallRoom, MoveBaseActionGoalsSucceedOrAbortWithAReason) {
     // (0.2 m, judged on the SLAM pose) plus SLAM's error after the drive.
     nav_msgs::Odometry::ConstPtr truth = ros::topic::waitForMessage<nav_msgs::Odometry>("/ground_truth", ros::Duration(5.0));
     ASSERT_TRUE(truth);
+    // Recorded for a failure: SLAM's pose (map frame) and the truth (world frame, map + (-6, 0)).
+    auto slam = ros::topic::waitForMessage<geometry_msgs::PoseStamped>("/slam/pose", ros::Duration(5.0));
+    char poses[200];
+    std::snprintf(poses, sizeof poses, "slam (%.3f, %.3f), truth (%.3f, %.3f), goal in map (%.3f, %.3f), from x %.3f",
+                  slam ? slam->pose.position.x : NAN, slam ? slam->pose.position.y : NAN, truth->pose.pose.position.x,
+                  truth->pose.pose.position.y, wx + 6.0, wy, hx);
+    RecordProperty("poses_at_goal", poses);
     EXPECT_NEAR(truth->pose.pose.position.x, wx, 0.5);
     EXPECT_NEAR(truth->pose.pose.position.y, wy, 0.5);
   }

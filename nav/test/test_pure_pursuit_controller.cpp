@@ -136,6 +136,28 @@ TEST(PurePursuitController, StopsInFrontOfAnObstacleOnThePath) {
   EXPECT_LT(r.end.x + 0.7, 3.3);  // the front of the chair short of the person
 }
 
+TEST(PurePursuitController, WithNoRoomToTurnToTheGoalsHeadingItStopsThere) {
+  // A passage 0.8 m wide along x: the chair at the goal's position cannot turn across it.
+  OccupancyGrid g(120, 60, 0.05, 0.0, 0.0, OccupancyGrid::kOccupied);
+  for (int y = 22; y < 38; ++y) {
+    for (int x = 2; x < 118; ++x) g.set(x, y, OccupancyGrid::kFree);
+  }
+  const Costmap costmap(g);
+  PurePursuitController controller;
+  const Pose2D goal{3.0, 1.5, M_PI / 2};
+  controller.setPath({{2.9, 1.5, 0.0}, {3.0, 1.5, 0.0}, goal});
+  const PurePursuitController::Output out = controller.compute({3.0, 1.5, 0.0}, {}, 0.05, &costmap);
+  EXPECT_EQ(out.status, PurePursuitController::Status::kGoalReached);
+  EXPECT_NE(out.reason.find("no room to turn"), std::string::npos) << out.reason;
+  EXPECT_EQ(out.command.angular, 0.0);
+  // With room it turns.
+  const Costmap open_floor(OccupancyGrid(120, 120, 0.05, 0.0, 0.0, OccupancyGrid::kFree));
+  controller.setPath({{2.9, 3.0, 0.0}, {3.0, 3.0, 0.0}, {3.0, 3.0, M_PI / 2}});
+  const PurePursuitController::Output turning = controller.compute({3.0, 3.0, 0.0}, {}, 0.05, &open_floor);
+  EXPECT_EQ(turning.status, PurePursuitController::Status::kRotatingToGoal);
+  EXPECT_GT(turning.command.angular, 0.0);
+}
+
 TEST(PurePursuitController, NoPathAndBadInput) {
   PurePursuitController c;
   EXPECT_EQ(c.compute({0, 0, 0}, {}, 0.05, nullptr).status, PurePursuitController::Status::kNoPath);

@@ -81,7 +81,8 @@ class PurePursuitController {
                  const Costmap* costmap);
 
   const Options& options() const { return options_; }
-  // Within the goal's xy tolerance once: only turning to its heading is left.
+  // Within the goal's xy tolerance once: only turning to its heading is left
+  // (kGoalReached without that turn, with a reason, when there is no room for it).
   bool rotatingToGoal() const { return rotating_to_goal_; }
   // Turning on the spot at one of the path's turns.
   bool turningOnTheSpot() const { return turning_ != kNotTurning; }

@@ -110,9 +110,19 @@ ExplorationRun::Result ExplorationRun::run() const {
     r.coverage = share;
   };
 
+  int logged_collisions = 0;
   while (sim.time() < o.time_limit_s) {
     sim.step(command);
     const double t = sim.time();
+    if (o.log && sim.collisions() > logged_collisions) {
+      logged_collisions = sim.collisions();
+      const Pose2D truth = to_map * sim.groundTruth();
+      char text[200];
+      std::snprintf(text, sizeof text, "contact %d at (%.2f, %.2f, %.2f) truly, command (%.2f m/s, %.2f rad/s), navigator %s",
+                    logged_collisions, truth.x, truth.y, truth.theta, command.linear, command.angular,
+                    Navigator::stateName(navigator.state()));
+      o.log(t, text);
+    }
     for (const Scan& scan : sim.scans()) {
       const double span = t - last_time;
       const double f = span > 0.0 ? std::min(1.0, std::max(0.0, (scan.stamp - last_time) / span)) : 1.0;

@@ -121,6 +121,11 @@ void MoveBaseNodelet::onInit() {
   }
   no.use_grid_planner = planner == "grid";
   no.use_lattice_planner = planner == "lattice";
+  // Off by default here: with them on, the explore_in_sim rostest's action
+  // goal failed 2 of 6 times, SLAM 0.67 m off along the small room at the
+  // goal (not traced); `explore` has them on.
+  no.planner.drivable = pnh.param("drivable_paths", false);
+  no.lattice_fallback = pnh.param("lattice_fallback", false);
   const bool allow_unknown = pnh.param("allow_unknown", false);
   no.grid.allow_unknown = allow_unknown;
   no.planner.allow_unknown = allow_unknown;
