@@ -97,34 +97,22 @@ LatticePlanner::LatticePlanner(Options options) : options_(options) {
   if (!(o.waypoint_spacing_m > 0.0)) fail("waypoint_spacing_m must be > 0");
 }
 
+struct LatticePlanner::Prepared {
+  double factor[256];  // step factor per cost value; negative where the chair's centre may not be
+  int32_t s_cell = 0, g_cell = 0;
+  std::vector<float> to_goal;  // the heuristic
+  double cellFactor(const std::vector<uint8_t>& costs, int32_t i) const {
+    return i == s_cell ? std::max(1.0, factor[costs[i]]) : factor[costs[i]];
+  }
+};
+
 LatticePlanner::Result LatticePlanner::plan(const Costmap& costmap, const Pose2D& start, const Pose2D& goal) const {
   const double t0 = now();
-  const Options& o = options_;
-  // With the clearance all along first; where that finds nothing, at the
-  // turns only (a controller holds a straight line better than the point of
-  // a turn); then without.
-  const double c = o.clearance_m;
-  const double passes[3][3] = {{c, c, 0.4}, {c, 0.0, 0.7}, {0.0, 0.0, 1.0}};  // turn, move, share of the time
-  Result r;
-  int expanded = 0;
-  for (const auto& pass : passes) {
-    if (c <= 0.0 && pass[2] < 1.0) continue;
-    r = search(costmap, start, goal, pass[0], pass[1], t0, t0 + pass[2] * o.time_limit_s);
-    r.expanded += expanded;
-    if (r.ok || r.expanded == expanded) return r;  // found, or failed before searching
-    expanded = r.expanded;
-  }
-  return r;
-}
-
-LatticePlanner::Result LatticePlanner::search(const Costmap& costmap, const Pose2D& start, const Pose2D& goal,
-                                              double turn_margin, double move_margin, double t0, double deadline) const {
   const Options& o = options_;
   Result r;
   auto fail = [&](const std::string& why) {
     r.ok = false;
     r.reason = why;
-    r.path.clear();
     r.time_s = now() - t0;
     return r;
   };
@@ -138,26 +126,26 @@ LatticePlanner::Result LatticePlanner::search(const Costmap& costmap, const Pose
   const int w = costmap.width(), h = costmap.height();
   const double res = costmap.resolution();
   const std::vector<uint8_t>& costs = costmap.costs();
-  const int32_t s_cell = static_cast<int32_t>(costmap.index(sx, sy));
-  const int32_t g_cell = static_cast<int32_t>(costmap.index(gx, gy));
-  // Step factor per cost value; negative where the chair's centre may not be.
-  double factor[256];
+  Prepared p;
+  p.s_cell = static_cast<int32_t>(costmap.index(sx, sy));
+  p.g_cell = static_cast<int32_t>(costmap.index(gx, gy));
   for (int c = 0; c < 256; ++c) {
     if (c == Costmap::kUnknown) {
-      factor[c] = o.allow_unknown ? 1.0 + o.cost_weight * o.unknown_cost / 252.0 : -1.0;
+      p.factor[c] = o.allow_unknown ? 1.0 + o.cost_weight * o.unknown_cost / 252.0 : -1.0;
     } else {
-      factor[c] = c >= Costmap::kInscribed ? -1.0 : 1.0 + o.cost_weight * c / 252.0;
+      p.factor[c] = c >= Costmap::kInscribed ? -1.0 : 1.0 + o.cost_weight * c / 252.0;
     }
   }
-  auto cellFactor = [&](int32_t i) { return i == s_cell ? std::max(1.0, factor[costs[i]]) : factor[costs[i]]; };
-  if (factor[costs[g_cell]] < 0.0) {
+  const int32_t g_cell = p.g_cell, s_cell = p.s_cell;
+  if (p.factor[costs[g_cell]] < 0.0) {
     return fail(costs[g_cell] == Costmap::kUnknown ? "goal is in unknown space" : "goal is too close to obstacles");
   }
 
   // The heuristic: the grid cost to the goal (Dijkstra from it, 8-connected),
   // up to a bound past the start; cells beyond get the bound.
   const std::size_t n = costs.size();
-  std::vector<float> to_goal(n, std::numeric_limits<float>::infinity());
+  std::vector<float>& to_goal = p.to_goal;
+  to_goal.assign(n, std::numeric_limits<float>::infinity());
   {
     std::vector<uint8_t> done(n, 0);
     std::priority_queue<std::pair<float, int32_t>, std::vector<std::pair<float, int32_t>>, std::greater<>> q;
@@ -178,7 +166,7 @@ LatticePlanner::Result LatticePlanner::search(const Costmap& costmap, const Pose
         const int nx = x + dx[k], ny = y + dy[k];
         if (nx < 0 || ny < 0 || nx >= w || ny >= h) continue;
         const int32_t j = ny * w + nx;
-        const double f = cellFactor(j);
+        const double f = p.cellFactor(costs, j);
         if (done[j] || f < 0.0) continue;
         const float c = d + static_cast<float>((k < 4 ? res : res * M_SQRT2) * f);
         if (c < to_goal[j]) {
@@ -192,6 +180,41 @@ LatticePlanner::Result LatticePlanner::search(const Costmap& costmap, const Pose
       if (!done[i] && to_goal[i] < std::numeric_limits<float>::infinity()) to_goal[i] = bound;
     }
   }
+
+  // With the clearance all along first; where that finds nothing, at the
+  // turns only (a controller holds a straight line better than the point of
+  // a turn); then without. The checks and the heuristic above serve all three.
+  const double c = o.clearance_m;
+  const double passes[3][3] = {{c, c, 0.4}, {c, 0.0, 0.7}, {0.0, 0.0, 1.0}};  // turn, move, share of the time
+  int expanded = 0;
+  for (const auto& pass : passes) {
+    if (c <= 0.0 && pass[2] < 1.0) continue;
+    r = search(costmap, start, goal, p, pass[0], pass[1], t0, t0 + pass[2] * o.time_limit_s);
+    r.expanded += expanded;
+    if (r.ok || r.expanded == expanded) return r;  // found, or failed before searching
+    expanded = r.expanded;
+  }
+  return r;
+}
+
+LatticePlanner::Result LatticePlanner::search(const Costmap& costmap, const Pose2D& start, const Pose2D& goal,
+                                              const Prepared& p, double turn_margin, double move_margin, double t0,
+                                              double deadline) const {
+  const Options& o = options_;
+  Result r;
+  auto fail = [&](const std::string& why) {
+    r.ok = false;
+    r.reason = why;
+    r.path.clear();
+    r.time_s = now() - t0;
+    return r;
+  };
+  const int w = costmap.width(), h = costmap.height();
+  const double res = costmap.resolution();
+  const std::vector<uint8_t>& costs = costmap.costs();
+  const int32_t s_cell = p.s_cell, g_cell = p.g_cell;
+  const std::vector<float>& to_goal = p.to_goal;
+  auto cellFactor = [&](int32_t i) { return p.cellFactor(costs, i); };
 
   // A* over (cell, heading).
   std::vector<Node> nodes;

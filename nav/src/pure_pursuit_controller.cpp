@@ -232,9 +232,11 @@ PurePursuitController::Output PurePursuitController::compute(const Pose2D& pose,
     // Within the tolerance but with no room to turn yet (the turn may have
     // been planned with none to spare): on to the point itself first.
     const SpotTurn& turn = spot_turns_[next_spot_turn_];
-    const bool room = passed || !costmap || turn.last == turn.first ||
-                      DrivablePath::turnFree(*costmap, pose.x, pose.y, pose.theta, path_[turn.first + 1].theta);
-    if ((to_spot <= o.spot_tolerance_m && room) || (to_spot <= 3.0 * o.spot_tolerance_m && passed)) {
+    auto room = [&] {
+      return passed || !costmap || turn.last == turn.first ||
+             DrivablePath::turnFree(*costmap, pose.x, pose.y, pose.theta, path_[turn.first + 1].theta);
+    };
+    if ((to_spot <= o.spot_tolerance_m && room()) || (to_spot <= 3.0 * o.spot_tolerance_m && passed)) {
       progress_ = spot;
       turning_ = spot + 1;
       if (turnOnTheSpot(pose, current, dt, costmap, out)) return out;

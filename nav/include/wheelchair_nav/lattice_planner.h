@@ -68,10 +68,11 @@ class LatticePlanner {
   const Options& options() const { return options_; }
 
  private:
+  struct Prepared;  // what plan() checked and computed once for its searches (the heuristic)
   // One A* search keeping the margins (m) at turns and on moves, until
   // `deadline` (t0: when plan() began).
   Result search(const Costmap& costmap, const wheelchair_hw::Pose2D& start, const wheelchair_hw::Pose2D& goal,
-                double turn_margin, double move_margin, double t0, double deadline) const;
+                const Prepared& prepared, double turn_margin, double move_margin, double t0, double deadline) const;
 
   Options options_;
 };
