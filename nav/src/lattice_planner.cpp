@@ -86,6 +86,7 @@ LatticePlanner::LatticePlanner(Options options) : options_(options) {
   if (o.unknown_cost < 0 || o.unknown_cost > Costmap::kMaxInflated) fail("unknown_cost must be in 0..252");
   if (!(o.rotation_cost_m >= 0.0) || !std::isfinite(o.rotation_cost_m)) fail("rotation_cost_m must be finite and >= 0");
   if (!(o.time_limit_s > 0.0)) fail("time_limit_s must be > 0");
+  if (o.max_expansions < 0) fail("max_expansions must be >= 0");
   if (!(o.clearance_m >= 0.0) || !std::isfinite(o.clearance_m)) fail("clearance_m must be finite and >= 0");
   if (!(o.heuristic_weight >= 1.0) || !std::isfinite(o.heuristic_weight)) fail("heuristic_weight must be finite and >= 1");
   if (!(o.max_segment_m > 0.0)) fail("max_segment_m must be > 0");
@@ -185,11 +186,15 @@ LatticePlanner::Result LatticePlanner::plan(const Costmap& costmap, const Pose2D
   // turns only (a controller holds a straight line better than the point of
   // a turn); then without. The checks and the heuristic above serve all three.
   const double c = o.clearance_m;
-  const double passes[3][3] = {{c, c, 0.4}, {c, 0.0, 0.7}, {0.0, 0.0, 1.0}};  // turn, move, share of the time
+  // turn, move, share of the time and of the expansions (all three passes together)
+  const double passes[3][3] = {{c, c, 0.4}, {c, 0.0, 0.7}, {0.0, 0.0, 1.0}};
   int expanded = 0;
   for (const auto& pass : passes) {
     if (c <= 0.0 && pass[2] < 1.0) continue;
-    r = search(costmap, start, goal, p, pass[0], pass[1], t0, t0 + pass[2] * o.time_limit_s);
+    const int budget = o.max_expansions > 0
+                           ? std::max(1, static_cast<int>(std::lround(pass[2] * o.max_expansions)) - expanded)
+                           : 0;
+    r = search(costmap, start, goal, p, pass[0], pass[1], t0, t0 + pass[2] * o.time_limit_s, budget);
     r.expanded += expanded;
     if (r.ok || r.expanded == expanded) return r;  // found, or failed before searching
     expanded = r.expanded;
@@ -199,7 +204,7 @@ LatticePlanner::Result LatticePlanner::plan(const Costmap& costmap, const Pose2D
 
 LatticePlanner::Result LatticePlanner::search(const Costmap& costmap, const Pose2D& start, const Pose2D& goal,
                                               const Prepared& p, double turn_margin, double move_margin, double t0,
-                                              double deadline) const {
+                                              double deadline, int max_expanded) const {
   const Options& o = options_;
   Result r;
   auto fail = [&](const std::string& why) {
@@ -302,6 +307,10 @@ LatticePlanner::Result LatticePlanner::search(const Costmap& costmap, const Pose
     if (nodes[top.node].closed) continue;
     nodes[top.node].closed = true;
     ++r.expanded;
+    if (max_expanded > 0 && r.expanded > max_expanded) {
+      r.timed_out = true;
+      return fail("no path found within " + std::to_string(o.max_expansions) + " expansions");
+    }
     if ((r.expanded & 255) == 0 && now() > deadline) {
       r.timed_out = true;
       return fail("no path found within " + std::to_string(o.time_limit_s) + " s");

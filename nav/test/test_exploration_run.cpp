@@ -1,6 +1,7 @@
 // Frontier exploration of the small room in lockstep (simulator, SLAM,
 // costmap, explorer, navigator): it maps the reachable free area, finishes
 // because no frontier is left, and does not touch a wall.
+#include <algorithm>
 #include <gtest/gtest.h>
 
 #include <cmath>
@@ -43,6 +44,15 @@ TEST(ExplorationRun, CoverageCountsTheMappedShareOfTheReachableArea) {
     for (int x = 0; x < 5; ++x) map.set(x, y, wheelchair_hw::OccupancyGrid::kFree);
   }
   EXPECT_NEAR(ExplorationRun::coverage(world, reach.area, reach.area_cells, map, start), 0.5, 1e-9);
+  // Cell by cell: the left half's first 5 columns mapped, its next 5 missed, the right half unreachable.
+  const std::vector<uint8_t> cells = ExplorationRun::coverageCells(world, reach.area, map, start);
+  ASSERT_EQ(cells.size(), world.cells().size());
+  EXPECT_EQ(cells[world.index(2, 3)], ExplorationRun::kMapped);
+  EXPECT_EQ(cells[world.index(7, 3)], ExplorationRun::kMissed);
+  EXPECT_EQ(cells[world.index(15, 3)], ExplorationRun::kUnreachable);
+  // No map yet: every reachable cell is missed.
+  const std::vector<uint8_t> none = ExplorationRun::coverageCells(world, reach.area, wheelchair_hw::OccupancyGrid(), start);
+  EXPECT_EQ(static_cast<std::size_t>(std::count(none.begin(), none.end(), ExplorationRun::kMissed)), 100u);
 }
 
 // A 4 x 2 m room with walls all round, split by a wall with a gap of `gap` cells (0.1 m each)

@@ -150,6 +150,32 @@ TEST(LatticePlanner, GivesTheSamePathEveryTime) {
   }
 }
 
+TEST(LatticePlanner, AnExpansionBudgetEndsTheSearchTheSameWayOnAnyMachine) {
+  const Costmap cm(corridorAndRoom());
+  const Pose2D start{8.7, 1.2, 2.5}, goal{3.0, 5.0, 0.0};
+  const LatticePlanner::Result free_run = LatticePlanner().plan(cm, start, goal);
+  ASSERT_TRUE(free_run.ok) << free_run.reason;
+  // A budget well above what it needs: the same path, within the budget.
+  LatticePlanner::Options o;
+  o.max_expansions = 4 * free_run.expanded;
+  const LatticePlanner::Result budgeted = LatticePlanner(o).plan(cm, start, goal);
+  ASSERT_TRUE(budgeted.ok) << budgeted.reason;
+  ASSERT_EQ(budgeted.path.size(), free_run.path.size());
+  for (std::size_t i = 0; i < budgeted.path.size(); ++i) EXPECT_EQ(budgeted.path[i].x, free_run.path[i].x);
+  EXPECT_LE(budgeted.expanded, o.max_expansions + 3);
+  // Too small a budget: it gives up, says so, and has expanded no more than the budget (+1 per pass).
+  o.max_expansions = free_run.expanded / 4;
+  const LatticePlanner::Result starved = LatticePlanner(o).plan(cm, start, goal);
+  EXPECT_FALSE(starved.ok);
+  EXPECT_TRUE(starved.timed_out);
+  EXPECT_NE(starved.reason.find("expansions"), std::string::npos) << starved.reason;
+  EXPECT_LE(starved.expanded, o.max_expansions + 3);
+  // And the same every time.
+  EXPECT_EQ(LatticePlanner(o).plan(cm, start, goal).expanded, starved.expanded);
+  o.max_expansions = -1;
+  EXPECT_THROW(LatticePlanner{o}, std::invalid_argument);
+}
+
 TEST(LatticePlanner, ADoorTooNarrowForTheChairHasNoPath) {
   OccupancyGrid g = corridorAndRoom(false);
   fill(g, 5.0, 1.85, 5.55, 2.05, OccupancyGrid::kFree);  // 0.55 m: narrower than the chair (0.65 m)

@@ -5,7 +5,7 @@
 //
 //   explore [--world NAME] [--slam BACKEND] [--slam-config YAML] [--time-limit S]
 //           [--seed N] [--planner grid|ompl|lattice] [--plan-time S] [--replan-time S] [--guide-fallback on|off]
-//           [--lattice-fallback on|off] [--lattice-reverse on|off]
+//           [--lattice-fallback on|off] [--lattice-reverse on|off] [--lattice-expansions N]
 //           [--max-range M] [--sensors YAML]
 //           [--potential-scale K] [--gain-scale K] [--min-frontier-size M] [--out DIR]
 //
@@ -15,6 +15,10 @@
 // all along it (default on).
 // --lattice-fallback: then the lattice planner's path (default on).
 // --lattice-reverse: whether the lattice planner's paths may back up (default on).
+// --lattice-expansions: the lattice planner's budget per plan in states
+// expanded (default 60000; its time limit is then a 10 s safety net), so that
+// its paths do not depend on the machine's speed or load; 0: its time limit
+// alone (0.5 s), as on the chair.
 // --potential-scale, --gain-scale, --min-frontier-size: the frontier cost, as explore_lite's.
 //
 // With --out, DIR gets the SLAM map (map.yaml/.pgm, map.png), path.png (SLAM,
@@ -22,7 +26,9 @@
 // (trajectory.tum: the backend's revised one, trajectory_online.tum,
 // ground_truth.tum, odometry.tum), the drive as route.yaml + cmd_vel.txt (a
 // wheelchair_sim cmd_vel_replay circuit: run_circuit replays it bit for bit)
-// with sensors.yaml, coverage.csv, resources.csv and metrics.json.
+// with sensors.yaml, coverage.csv, resources.csv and metrics.json, and
+// coverage.png: the world with its reachable free area green where the SLAM map
+// shows it free at the end, red where it does not, and the true path.
 #include <cstdio>
 #include <cstdlib>
 #include <string>
@@ -44,6 +50,9 @@
 #include "wheelchair_nav/exploration_run.h"
 
 namespace {
+
+constexpr wheelchair_hw::MapPicture::Colour kCoverageMapped{40, 180, 40};
+constexpr wheelchair_hw::MapPicture::Colour kCoverageMissed{230, 30, 30};
 
 using wheelchair_hw::JsonObject;
 using wheelchair_hw::StampedPose;
@@ -90,6 +99,23 @@ void writeOutputs(const std::string& dir, const ExplorationRun::Result& r, const
     path.drawPath(r.truth, wheelchair_hw::MapPicture::kGroundTruth);
     path.drawPath(r.slam_revised, wheelchair_hw::MapPicture::kSlam);
     path.write(base + "path.png");
+  }
+  if (!r.reachable.empty() && r.world.width() > 0) {
+    // The world with the reachable free area tinted: green where the SLAM map shows it free, red where not.
+    const std::vector<uint8_t> cells = ExplorationRun::coverageCells(r.world, r.reachable, r.map, r.start);
+    wheelchair_hw::MapPicture picture(r.world);
+    const double res = r.world.resolution();
+    for (int y = 0; y < r.world.height(); ++y) {
+      for (int x = 0; x < r.world.width(); ++x) {
+        const uint8_t c = cells[r.world.index(x, y)];
+        if (c == ExplorationRun::kUnreachable) continue;
+        const double cx = r.world.centreX(x), cy = r.world.centreY(y);
+        picture.tintRect(cx - 0.5 * res, cy - 0.5 * res, cx + 0.5 * res, cy + 0.5 * res,
+                         c == ExplorationRun::kMapped ? kCoverageMapped : kCoverageMissed, 0.5);
+      }
+    }
+    picture.drawPath(inWorld(r.truth, r.start), wheelchair_hw::MapPicture::kGroundTruth);
+    picture.write(base + "coverage.png");
   }
   wheelchair_hw::TumFile::write(base + "trajectory.tum", inWorld(r.slam_revised, r.start));
   wheelchair_hw::TumFile::write(base + "trajectory_online.tum", inWorld(r.slam_online, r.start));
@@ -153,6 +179,11 @@ int main(int argc, char** argv) {
       } else if (k == "--lattice-reverse") {
         if (v != "on" && v != "off") throw wheelchair_hw::UsageError("--lattice-reverse: on or off");
         o.navigator.lattice.allow_reverse = v == "on";
+      } else if (k == "--lattice-expansions") {
+        const long long n = wheelchair_hw::UsageError::integer(k, v, 0);
+        if (n > 100000000) throw wheelchair_hw::UsageError(k + ": at most 100000000");
+        o.navigator.lattice.max_expansions = static_cast<int>(n);
+        if (n == 0) o.navigator.lattice.time_limit_s = wheelchair_nav::LatticePlanner::Options().time_limit_s;
       } else if (k == "--planner") {
         if (v != "grid" && v != "ompl" && v != "lattice") throw wheelchair_hw::UsageError("--planner: grid, ompl or lattice");
         o.navigator.use_grid_planner = v == "grid";

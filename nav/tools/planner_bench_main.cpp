@@ -198,11 +198,12 @@ int main(int argc, char** argv) {
     o.time_limit_s = args.time_limit;
     o.allow_unknown = false;
     const wheelchair_nav::LatticePlanner planner(o);
-    std::vector<double> times, lengths;
+    std::vector<double> times, lengths, rates;
     int solved = 0;
     for (const auto& p : pairs) {
       const wheelchair_nav::LatticePlanner::Result r = planner.plan(costmap, p.first, p.second);
       times.push_back(r.time_s);
+      if (r.time_s > 0.01) rates.push_back(r.expanded / r.time_s);
       if (r.ok) {
         ++solved;
         lengths.push_back(r.length_m);
@@ -214,6 +215,8 @@ int main(int argc, char** argv) {
     j.add("solved_share", pairs.empty() ? 0.0 : double(solved) / pairs.size(), "%.3f");
     j.add("median_s", median(times), "%.4f").add("p95_s", percentile(times, 0.95), "%.4f");
     j.add("median_length_m", median(lengths), "%.2f");
+    // Lattice states expanded per second, over the plans that took 10 ms or more.
+    j.add("median_expansions_per_s", median(rates), "%.0f");
     std::printf("%s\n", j.str().c_str());
     std::fflush(stdout);
   }

@@ -155,6 +155,23 @@ void MapPicture::drawLine(double x0, double y0, double x1, double y1, Colour col
   drawPixelLine(px0, py0, px1, py1, colour);
 }
 
+void MapPicture::tintRect(double x0, double y0, double x1, double y1, Colour colour, double alpha) {
+  double px0, py0, px1, py1;
+  toPixel(x0, y0, px0, py0);
+  toPixel(x1, y1, px1, py1);
+  if (!std::isfinite(px0) || !std::isfinite(py0) || !std::isfinite(px1) || !std::isfinite(py1)) return;
+  // Every pixel whose centre lies inside, and at least the one under the rectangle's centre.
+  const int a = static_cast<int>(std::ceil(std::min(px0, px1) - 0.5)), b = static_cast<int>(std::floor(std::max(px0, px1) - 0.5));
+  const int c = static_cast<int>(std::ceil(std::min(py0, py1) - 0.5)), d = static_cast<int>(std::floor(std::max(py0, py1) - 0.5));
+  if (a > b || c > d) {
+    blend(static_cast<int>(std::floor(0.5 * (px0 + px1))), static_cast<int>(std::floor(0.5 * (py0 + py1))), colour, alpha);
+    return;
+  }
+  for (int py = std::max(c, 0); py <= std::min(d, height_ - 1); ++py) {
+    for (int px = std::max(a, 0); px <= std::min(b, width_ - 1); ++px) blend(px, py, colour, alpha);
+  }
+}
+
 void MapPicture::drawPath(const std::vector<Pose2D>& path, Colour colour) {
   if (path.size() == 1) drawLine(path[0].x, path[0].y, path[0].x, path[0].y, colour);
   // Skip segments shorter than a pixel: long runs have thousands of poses.

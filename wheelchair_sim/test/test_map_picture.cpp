@@ -116,6 +116,21 @@ TEST(MapPicture, DrawsPathsChairAndFieldOfView) {
   EXPECT_EQ(std::string(magic + 1, 3), "PNG");
 }
 
+TEST(MapPicture, TintsARectangle) {
+  wheelchair_hw::MapPicture::Options o;
+  o.max_pixels = 100;  // one pixel per 0.1 m cell
+  wheelchair_hw::MapPicture p(room(), o);
+  // Cell (50, 25) of the grid, [0.0, 0.1] x [0.0, 0.1] m: picture pixel (50, 24), white until tinted.
+  p.tintRect(0.0, 0.0, 0.1, 0.1, {255, 0, 0}, 0.5);
+  EXPECT_TRUE(same(p.pixel(50, 24), {255, 128, 128}));
+  EXPECT_TRUE(same(p.pixel(51, 24), {255, 255, 255}));
+  EXPECT_TRUE(same(p.pixel(50, 23), {255, 255, 255}));
+  // Smaller than a pixel: the pixel under its centre. Far outside: nothing, no crash.
+  p.tintRect(0.52, 0.52, 0.53, 0.53, {0, 0, 255}, 1.0);
+  EXPECT_TRUE(same(p.pixel(55, 19), {0, 0, 255}));
+  p.tintRect(1e9, 1e9, 2e9, 2e9, {0, 0, 255}, 1.0);
+}
+
 TEST(MapPicture, RejectsBadOptions) {
   wheelchair_hw::MapPicture::Options o;
   o.max_pixels = 0;

@@ -67,6 +67,8 @@ class ExplorationRun {
     double reachable_m2 = 0.0;
     double connected_free_m2 = 0.0;
     double coverage_of_connected = 0.0;  // at the end, of the connected free cells
+    wheelchair_hw::OccupancyGrid world;  // the world's reference map
+    std::vector<uint8_t> reachable;      // per world cell: in the reachable free area
     wheelchair_hw::OccupancyGrid map;  // SLAM's, at the end
     std::vector<wheelchair_hw::StampedPose> slam_online, truth, odometry;  // in the SLAM map frame
     std::vector<wheelchair_hw::StampedPose> slam_revised;  // the backend's trajectory at the end
@@ -78,6 +80,12 @@ class ExplorationRun {
   // Throws wheelchair_hw::ConfigError (world, sensors, SLAM settings).
   Result run() const;
 
+  // Per world cell, with `map`'s frame at `map_in_world` in the world.
+  enum CellCoverage : uint8_t { kUnreachable = 0, kMissed = 1, kMapped = 2 };
+  static std::vector<uint8_t> coverageCells(const wheelchair_hw::OccupancyGrid& world,
+                                            const std::vector<uint8_t>& reachable,
+                                            const wheelchair_hw::OccupancyGrid& map,
+                                            const wheelchair_hw::Pose2D& map_in_world);
   // Share of the `reachable` cells that `map` (whose frame sits at `map_in_world`) shows as known free.
   static double coverage(const wheelchair_hw::OccupancyGrid& world, const std::vector<uint8_t>& reachable,
                          std::size_t reachable_count, const wheelchair_hw::OccupancyGrid& map,

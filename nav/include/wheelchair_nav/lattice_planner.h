@@ -31,6 +31,10 @@ class LatticePlanner {
     bool allow_reverse = true;
     double reverse_cost_factor = 3.0;
     double time_limit_s = 0.5;
+    // A budget of lattice states taken off the open list (0: none). Unlike the
+    // time limit it gives the same path on any machine and under any load
+    // (a simulation that must be repeatable sets it and a generous time limit).
+    int max_expansions = 0;
     // The path keeps the footprint this far from obstacles (a controller
     // follows it within a few centimetres); where no path does, one keeping it
     // at the turns only, then one without (the three searches share the time).
@@ -54,7 +58,7 @@ class LatticePlanner {
     std::vector<wheelchair_hw::Pose2D> path;
     double length_m = 0.0;
     int expanded = 0;  // lattice states taken off the open list
-    bool timed_out = false;
+    bool timed_out = false;  // the time or the expansions ran out
     double time_s = 0.0;
   };
 
@@ -70,9 +74,10 @@ class LatticePlanner {
  private:
   struct Prepared;  // what plan() checked and computed once for its searches (the heuristic)
   // One A* search keeping the margins (m) at turns and on moves, until
-  // `deadline` (t0: when plan() began).
+  // `deadline` (t0: when plan() began) or after `max_expanded` states (0: no limit).
   Result search(const Costmap& costmap, const wheelchair_hw::Pose2D& start, const wheelchair_hw::Pose2D& goal,
-                const Prepared& prepared, double turn_margin, double move_margin, double t0, double deadline) const;
+                const Prepared& prepared, double turn_margin, double move_margin, double t0, double deadline,
+                int max_expanded) const;
 
   Options options_;
 };

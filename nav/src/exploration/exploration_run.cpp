@@ -1,7 +1,7 @@
 #include "wheelchair_nav/exploration_run.h"
 
-#include <chrono>
 #include <algorithm>
+#include <chrono>
 #include <cmath>
 #include <cstdio>
 #include <memory>
@@ -29,24 +29,36 @@ ExplorationRun::Options::Options() {
   navigator.use_grid_planner = true;
   navigator.grid.allow_unknown = true;
   navigator.planner.allow_unknown = true;
+  // The lattice planner by a budget of states, not of wall time: the same run on any machine.
+  navigator.lattice.max_expansions = 60000;
+  navigator.lattice.time_limit_s = 10.0;
+}
+
+std::vector<uint8_t> ExplorationRun::coverageCells(const OccupancyGrid& world, const std::vector<uint8_t>& reachable,
+                                                   const OccupancyGrid& map, const Pose2D& map_in_world) {
+  std::vector<uint8_t> cells(reachable.size(), kUnreachable);
+  const Pose2D to_map = map_in_world.inverse();
+  for (int y = 0; y < world.height(); ++y) {
+    for (int x = 0; x < world.width(); ++x) {
+      const std::size_t i = world.index(x, y);
+      if (i >= reachable.size() || !reachable[i]) continue;
+      cells[i] = kMissed;
+      double mx = 0, my = 0;
+      to_map.transformPoint(world.centreX(x), world.centreY(y), mx, my);
+      int cx = 0, cy = 0;
+      if (map.width() == 0 || !map.cellOf(mx, my, cx, cy)) continue;
+      const int8_t v = map.at(cx, cy);
+      if (v >= 0 && v < 50) cells[i] = kMapped;
+    }
+  }
+  return cells;
 }
 
 double ExplorationRun::coverage(const OccupancyGrid& world, const std::vector<uint8_t>& reachable,
                                 std::size_t reachable_count, const OccupancyGrid& map, const Pose2D& map_in_world) {
   if (reachable_count == 0 || map.width() == 0) return 0.0;
-  const Pose2D to_map = map_in_world.inverse();
-  std::size_t mapped = 0;
-  for (int y = 0; y < world.height(); ++y) {
-    for (int x = 0; x < world.width(); ++x) {
-      if (!reachable[world.index(x, y)]) continue;
-      double mx = 0, my = 0;
-      to_map.transformPoint(world.centreX(x), world.centreY(y), mx, my);
-      int cx = 0, cy = 0;
-      if (!map.cellOf(mx, my, cx, cy)) continue;
-      const int8_t v = map.at(cx, cy);
-      if (v >= 0 && v < 50) ++mapped;
-    }
-  }
+  const std::vector<uint8_t> cells = coverageCells(world, reachable, map, map_in_world);
+  const std::size_t mapped = static_cast<std::size_t>(std::count(cells.begin(), cells.end(), kMapped));
   return static_cast<double>(mapped) / static_cast<double>(reachable_count);
 }
 
@@ -216,6 +228,8 @@ ExplorationRun::Result ExplorationRun::run() const {
   r.slam_cost = slam->cost();
   sampleCoverage(sim.time());
   r.coverage_of_connected = coverage(world, connected.area, connected.area_cells, map, start);
+  r.world = world;
+  r.reachable = reachable;
   r.map = map;
   r.sim_s = sim.time();
   r.collisions = sim.collisions();

@@ -51,6 +51,8 @@ class MapPicture {
                    Colour colour);
   // A line between two world points (m), clipped to the picture.
   void drawLine(double x0, double y0, double x1, double y1, Colour colour);
+  // The axis-aligned world rectangle [x0, x1] x [y0, y1] (m) tinted with `colour` at `alpha`.
+  void tintRect(double x0, double y0, double x1, double y1, Colour colour, double alpha);
 
   // Writes an RGB PNG atomically; throws std::runtime_error on I/O errors.
   void write(const std::string& path) const;
