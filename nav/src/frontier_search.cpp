@@ -104,8 +104,12 @@ std::vector<FrontierSearch::Frontier> FrontierSearch::search(const OccupancyGrid
 
   std::vector<uint8_t> flagged(n, 0);
   std::vector<Frontier> frontiers;
-  auto build = [&](int32_t seed) {
+  // Steps from the start through free cells (the search is breadth-first, so
+  // a frontier's first cell reached is its nearest along the way).
+  std::vector<int32_t> steps(n, 0);
+  auto build = [&](int32_t seed, int32_t from) {
     Frontier f;
+    f.path_distance = (steps[from] + 1) * res;
     f.min_distance = std::numeric_limits<double>::infinity();
     double sum_x = 0.0, sum_y = 0.0;
     std::deque<int32_t> cluster{seed};
@@ -137,7 +141,8 @@ std::vector<FrontierSearch::Frontier> FrontierSearch::search(const OccupancyGrid
     f.size_m = f.size * res;
     f.centroid = {sum_x / f.size, sum_y / f.size};
     if (f.size_m + 1e-9 < options_.min_frontier_size) return;
-    f.cost = options_.potential_scale * f.min_distance - options_.gain_scale * f.size_m;
+    const double distance = options_.path_distance ? f.path_distance : f.min_distance;
+    f.cost = options_.potential_scale * distance - options_.gain_scale * f.size_m;
     frontiers.push_back(std::move(f));
   };
 
@@ -153,10 +158,11 @@ std::vector<FrontierSearch::Frontier> FrontierSearch::search(const OccupancyGrid
       if (free(j)) {
         if (!visited[j]) {
           visited[j] = 1;
+          steps[j] = steps[i] + 1;
           queue.push_back(j);
         }
       } else if (!flagged[j] && frontierCell(nx, ny)) {
-        build(j);
+        build(j, i);
       }
     }
   }

@@ -74,6 +74,27 @@ TEST(FrontierSearch, ByDefaultSizeWeighsMoreThanDistance) {
   EXPECT_NEAR(frontiers[0].cost, 0.15 * 2.3 - 1.25, 1e-9);
 }
 
+TEST(FrontierSearch, PathDistanceGoesRoundAWall) {
+  // A wall at x = 12 from y = 10 to 58 between the robot (15, 35) and the left
+  // opening: 0.3 m away in a straight line, about 2.4 m round the wall's end.
+  OccupancyGrid g = roomWithOpenings();
+  fillRect(g, 12, 10, 12, 58, OccupancyGrid::kOccupied);
+  FrontierSearch::Options o;
+  o.potential_scale = 3.0;
+  const auto straight = FrontierSearch(o).search(g, kRobot);
+  ASSERT_EQ(straight.size(), 2u);
+  EXPECT_EQ(straight[0].size, 12);  // the left opening first, as the crow flies
+  o.path_distance = true;
+  const auto path = FrontierSearch(o).search(g, kRobot);
+  ASSERT_EQ(path.size(), 2u);
+  EXPECT_EQ(path[0].size, 25);  // the right one, now the nearer way
+  EXPECT_NEAR(path[0].path_distance, 46 * 0.05, 1e-9);  // 45 steps to x = 60, one more into the opening
+  EXPECT_NEAR(path[0].cost, 3.0 * 46 * 0.05 - 1.25, 1e-9);
+  EXPECT_NEAR(path[1].min_distance, 0.3, 1e-9);
+  EXPECT_GT(path[1].path_distance, 2.2);
+  EXPECT_LT(path[1].path_distance, 2.6);
+}
+
 TEST(FrontierSearch, MinSizeAndScalesChangeTheAnswer) {
   FrontierSearch::Options o;
   o.min_frontier_size = 0.2;

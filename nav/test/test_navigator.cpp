@@ -270,6 +270,48 @@ TEST(Navigator, RecoversTwiceThenAbortsWhenTheDoorStaysBlocked) {
   EXPECT_LT(r.time_s, 120.0);  // no endless spinning
 }
 
+// A person steps in front of the chair on its way to the door: the way round
+// takes the lattice planner more states than its budget allows. By default
+// that starts a recovery; without recover_when_out_of_time the goal is
+// aborted at once as too hard (what an explorer wants: another frontier).
+TEST(Navigator, AbortsAtOnceWhenTheReplanRunsOutOfBudgetIfAskedTo) {
+  const OccupancyGrid map = room(1.4);
+  const Pose2D start{2.0, 4.0, 0.0}, goal{10.0, 4.0, 0.0};
+  auto person = [](double t, Costmap& c) {
+    if (std::fabs(t - 2.0) < 1e-6) {
+      std::vector<wheelchair_hw::Point2D> p;
+      for (double y = 3.0; y <= 5.0; y += 0.05) p.push_back({4.2, y});
+      c.markPoints(p);
+    }
+  };
+  // The budget: enough for the way to the door (its first search has 0.4 of
+  // it), not for the way round the person.
+  const int straight = LatticePlanner().plan(Costmap(map), start, goal).expanded;
+  Costmap blocked(map);
+  person(2.0, blocked);
+  const int round = LatticePlanner().plan(blocked, {2.8, 4.0, 0.0}, goal).expanded;
+  ASSERT_GT(round, 4 * straight);
+  Navigator::Options o;
+  o.use_lattice_planner = true;
+  o.lattice.max_expansions = 3 * straight;
+  o.lattice.time_limit_s = 10.0;
+  o.recover_when_out_of_time = false;
+  Costmap costmap(map);
+  Navigator nav(o);
+  const Outcome r = navigate(map, costmap, nav, start, goal, 300.0, person);
+  EXPECT_EQ(r.state, Navigator::State::kAborted);
+  EXPECT_NE(r.reason.find("too hard to plan"), std::string::npos) << r.reason;
+  EXPECT_EQ(r.recoveries, 0);
+  EXPECT_EQ(r.collisions, 0);
+  // The default: recoveries (backing off, a turn on the spot) before giving up, 20 s and more later.
+  o.recover_when_out_of_time = true;
+  Costmap costmap2(map);
+  Navigator recovering(o);
+  const Outcome q = navigate(map, costmap2, recovering, start, goal, 300.0, person);
+  EXPECT_GE(q.recoveries, 1) << q.reason;
+  EXPECT_GT(q.time_s, r.time_s + 20.0);
+}
+
 // Odometry through ROS comes late and noisy; limiting the acceleration against
 // it kept the chair at half its speed. 8 m at 0.4 m/s: 20 s.
 TEST(Navigator, KeepsItsSpeedWhenTheMeasuredVelocityComesLate) {

@@ -6,6 +6,7 @@
 //   explore [--world NAME] [--slam BACKEND] [--slam-config YAML] [--time-limit S]
 //           [--seed N] [--planner grid|ompl|lattice] [--plan-time S] [--replan-time S] [--guide-fallback on|off]
 //           [--lattice-fallback on|off] [--lattice-reverse on|off] [--lattice-expansions N]
+//           [--recover-when-out-of-time on|off] [--frontier-distance straight|path]
 //           [--max-range M] [--sensors YAML]
 //           [--potential-scale K] [--gain-scale K] [--min-frontier-size M] [--out DIR]
 //
@@ -19,6 +20,10 @@
 // expanded (default 60000; its time limit is then a 10 s safety net), so that
 // its paths do not depend on the machine's speed or load; 0: its time limit
 // alone (0.5 s), as on the chair.
+// --recover-when-out-of-time off: a blocked path whose replan runs out of the
+// planner's budget aborts the goal at once instead of recovering (default on).
+// --frontier-distance path: frontiers cost by the way there through free space
+// instead of the straight line (explore_lite's; the default).
 // --potential-scale, --gain-scale, --min-frontier-size: the frontier cost, as explore_lite's.
 //
 // With --out, DIR gets the SLAM map (map.yaml/.pgm, map.png), path.png (SLAM,
@@ -166,7 +171,10 @@ int main(int argc, char** argv) {
       else if (k == "--replan-time") o.navigator.replan_time_limit_s = wheelchair_hw::UsageError::positiveNumber(k, v);
       else if (k == "--potential-scale") o.explorer.frontiers.potential_scale = wheelchair_hw::UsageError::nonNegativeNumber(k, v);
       else if (k == "--gain-scale") o.explorer.frontiers.gain_scale = wheelchair_hw::UsageError::nonNegativeNumber(k, v);
-      else if (k == "--min-frontier-size") o.explorer.frontiers.min_frontier_size = wheelchair_hw::UsageError::nonNegativeNumber(k, v);
+      else if (k == "--frontier-distance") {
+        if (v != "straight" && v != "path") throw wheelchair_hw::UsageError("--frontier-distance: straight or path");
+        o.explorer.frontiers.path_distance = v == "path";
+      } else if (k == "--min-frontier-size") o.explorer.frontiers.min_frontier_size = wheelchair_hw::UsageError::nonNegativeNumber(k, v);
       else if (k == "--max-range") o.max_range_m = wheelchair_hw::UsageError::positiveNumber(k, v);
       else if (k == "--sensors") o.sensors = v;
       else if (k == "--seed") o.seed = wheelchair_hw::UsageError::integer(k, v, 0);
@@ -179,6 +187,9 @@ int main(int argc, char** argv) {
       } else if (k == "--lattice-reverse") {
         if (v != "on" && v != "off") throw wheelchair_hw::UsageError("--lattice-reverse: on or off");
         o.navigator.lattice.allow_reverse = v == "on";
+      } else if (k == "--recover-when-out-of-time") {
+        if (v != "on" && v != "off") throw wheelchair_hw::UsageError("--recover-when-out-of-time: on or off");
+        o.navigator.recover_when_out_of_time = v == "on";
       } else if (k == "--lattice-expansions") {
         const long long n = wheelchair_hw::UsageError::integer(k, v, 0);
         if (n > 100000000) throw wheelchair_hw::UsageError(k + ": at most 100000000");

@@ -25,6 +25,11 @@ class FrontierSearch {
     // default potential_scale of 3 on a 0.05 m map is this default of 0.15.
     double potential_scale = 0.15;
     double gain_scale = 1.0;
+    // The distance in the cost: false, the straight line from the robot to
+    // the frontier's nearest cell (explore_lite's); true, the way there
+    // through free space (4-connected steps of the search), so that a frontier
+    // behind a wall is as far as the way round it.
+    bool path_distance = false;
   };
 
   struct Frontier {
@@ -33,6 +38,7 @@ class FrontierSearch {
     wheelchair_hw::Point2D centroid;
     wheelchair_hw::Point2D nearest;  // the frontier cell nearest the robot
     double min_distance = 0.0;       // robot to `nearest` (m, straight line)
+    double path_distance = 0.0;      // robot to the frontier through free space (m, 4-connected steps)
     double cost = 0.0;
     std::vector<wheelchair_hw::Point2D> points;  // cell centres
   };

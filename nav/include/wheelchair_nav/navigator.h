@@ -67,6 +67,11 @@ class Navigator {
     // and limiting against it keeps the chair below its speed.
     bool open_loop_acceleration = true;
     int max_recoveries = 2;
+    // A replan that runs out of its planner's time (or expansions) while the
+    // path is blocked starts a recovery; false: the goal is aborted at once
+    // as too hard (an explorer then tries another frontier instead of
+    // waiting out a recovery that cannot make the search any easier).
+    bool recover_when_out_of_time = true;
     // A recovery backs away first (while the footprint behind is clear), then
     // turns on the spot the way that is clear.
     double recovery_backup_m = 0.3;
@@ -142,7 +147,8 @@ class Navigator {
   Output abort(const std::string& why, const wheelchair_hw::VelocityCommand& velocity, double dt);
   Output startRecovery(const wheelchair_hw::Pose2D& pose, double now, const wheelchair_hw::VelocityCommand& velocity,
                        double dt, const Costmap& costmap, const std::string& why);
-  // A replan failed: abort when the goal itself is in an obstacle now, else recover.
+  // A replan failed: abort when the goal itself is in an obstacle now (or, without
+  // recover_when_out_of_time, when the planner ran out of time), else recover.
   Output planFailed(const wheelchair_hw::Pose2D& pose, double now, const wheelchair_hw::VelocityCommand& velocity,
                     double dt, const Costmap& costmap, const std::string& why);
   wheelchair_hw::VelocityCommand brake(const wheelchair_hw::VelocityCommand& velocity, double dt) const;

@@ -213,6 +213,7 @@ Navigator::Output Navigator::planFailed(const Pose2D& pose, double now, const Ve
                                         const Costmap& costmap, const std::string& why) {
   // A goal that the growing map now shows in an obstacle: no recovery brings the chair there.
   if (costmap.footprintInCollision(goal_)) return abort("the goal is in an obstacle now: " + why, velocity, dt);
+  if (last_plan_timed_out_ && !options_.recover_when_out_of_time) return abort("too hard to plan: " + why, velocity, dt);
   return startRecovery(pose, now, velocity, dt, costmap, why);
 }
 
