@@ -1,9 +1,9 @@
 // Frontier exploration of the small room in lockstep (simulator, SLAM,
 // costmap, explorer, navigator): it maps the reachable free area, finishes
 // because no frontier is left, and does not touch a wall.
-#include <algorithm>
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 
 #include "wheelchair_nav/exploration_run.h"

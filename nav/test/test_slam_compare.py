@@ -80,7 +80,7 @@ class SlamCompareTest(unittest.TestCase):
     def test_bad_arguments_exit_2_naming_them(self):
         for args, named in [(["--worlds", "atlantis"], "atlantis"), (["--backends", "magic"], "magic"),
                             (["--backends", "graph", "--route-from", "particle_filter"], "--route-from"),
-                            (["--time-scale", "-1"], "--time-scale")]:
+                            (["--time-scale", "-1"], "--time-scale"), (["--planner", "magic"], "--planner")]:
             p = subprocess.run([PYTHON, SCRIPT, "--out", os.path.join(self.tmp.name, "bad")] + args,
                                stdout=subprocess.PIPE, stderr=subprocess.PIPE, text=True)
             self.assertEqual(p.returncode, 2, args)
