@@ -136,7 +136,7 @@ if [ "${BENCH_NAV_COMPARE:-1}" != 0 ]; then
     echo
     echo "Command: \`${nav_cmd[*]}\`"
     echo
-    grep -v '^!\[\|^| backend | map\|^|---|---|---|$\|map.png' "$nav_out/report.md" | sed 's/^### /#### /; s/^## /### /; /^# SLAM backends compared/d'
+    grep -v '^!\[\|^| backend | map\|^|---|---|---|$\|^|---|---|---|---|$\|map.png' "$nav_out/report.md" | sed 's/^### /#### /; s/^## /### /; /^# SLAM backends compared/d'
     echo
   } >> "$tmp"
 fi

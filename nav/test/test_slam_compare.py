@@ -60,10 +60,13 @@ class SlamCompareTest(unittest.TestCase):
 
     def test_maps_paths_and_resource_plots_are_pngs(self):
         for rel in ["exploration/small_room/graph/map.png", "exploration/small_room/graph/path.png",
+                    "exploration/small_room/graph/coverage.png",
                     "route/small_room/likelihood_field/map.png", "route/small_room/graph/path.png",
                     "resources_exploration_small_room.png", "resources_route_small_room.png"]:
             with open(os.path.join(self.out, rel), "rb") as f:
                 self.assertEqual(f.read(8), PNG_SIGNATURE, rel)
+        with open(os.path.join(self.out, "report.md")) as f:
+            self.assertIn("![coverage](exploration/small_room/graph/coverage.png)", f.read())
 
     def test_the_route_is_the_exploration_drive_replayed_exactly(self):
         explored = read_tum(os.path.join(self.out, "exploration/small_room/likelihood_field/ground_truth.tum"))
