@@ -72,7 +72,8 @@ if(CATKIN_ENABLE_TESTING)
     test/test_placement_perimeter.cpp
     test/test_sensor_config.cpp
     test/test_urdf_writer.cpp
-    test/test_json_object.cpp)
+    test/test_json_object.cpp
+    test/test_usage_error.cpp)
   target_include_directories(test_wheelchair_model PRIVATE ${URDFDOM_INCLUDE_DIRS})
   target_link_libraries(test_wheelchair_model wheelchair_model ${URDFDOM_LIBRARIES} gtest_main)
 

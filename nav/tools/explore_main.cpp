@@ -179,17 +179,13 @@ int main(int argc, char** argv) {
       else if (k == "--sensors") o.sensors = v;
       else if (k == "--seed") o.seed = wheelchair_hw::UsageError::integer(k, v, 0);
       else if (k == "--guide-fallback") {
-        if (v != "on" && v != "off") throw wheelchair_hw::UsageError("--guide-fallback: on or off");
-        o.navigator.planner.guide_fallback = v == "on";
+        o.navigator.planner.guide_fallback = wheelchair_hw::UsageError::onOff(k, v);
       } else if (k == "--lattice-fallback") {
-        if (v != "on" && v != "off") throw wheelchair_hw::UsageError("--lattice-fallback: on or off");
-        o.navigator.lattice_fallback = v == "on";
+        o.navigator.lattice_fallback = wheelchair_hw::UsageError::onOff(k, v);
       } else if (k == "--lattice-reverse") {
-        if (v != "on" && v != "off") throw wheelchair_hw::UsageError("--lattice-reverse: on or off");
-        o.navigator.lattice.allow_reverse = v == "on";
+        o.navigator.lattice.allow_reverse = wheelchair_hw::UsageError::onOff(k, v);
       } else if (k == "--recover-when-out-of-time") {
-        if (v != "on" && v != "off") throw wheelchair_hw::UsageError("--recover-when-out-of-time: on or off");
-        o.navigator.recover_when_out_of_time = v == "on";
+        o.navigator.recover_when_out_of_time = wheelchair_hw::UsageError::onOff(k, v);
       } else if (k == "--lattice-expansions") {
         const long long n = wheelchair_hw::UsageError::integer(k, v, 0);
         if (n > 100000000) throw wheelchair_hw::UsageError(k + ": at most 100000000");

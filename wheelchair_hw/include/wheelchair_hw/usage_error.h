@@ -23,6 +23,12 @@ struct UsageError : std::runtime_error {
     return v;
   }
 
+  // "on" (true) or "off" (false) given to `flag`; a UsageError naming it otherwise.
+  static bool onOff(const std::string& flag, const std::string& text) {
+    if (text != "on" && text != "off") throw UsageError(flag + ": '" + text + "' is not on or off");
+    return text == "on";
+  }
+
   // The finite number `text` given to `flag`, above 0; a UsageError naming both otherwise.
   static double positiveNumber(const std::string& flag, const std::string& text) {
     char* end = nullptr;
