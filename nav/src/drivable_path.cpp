@@ -64,6 +64,18 @@ double DrivablePath::length(const std::vector<Pose2D>& path) {
   return sum;
 }
 
+double DrivablePath::driveTime(const std::vector<Pose2D>& path, std::size_t from, const Pose2D& pose, double speed,
+                               double turn_rate) {
+  if (from >= path.size()) return 0.0;
+  double metres = std::hypot(path[from].x - pose.x, path[from].y - pose.y);
+  double radians = std::fabs(wheelchair_hw::normalizeAngle(path[from].theta - pose.theta));
+  for (std::size_t i = from + 1; i < path.size(); ++i) {
+    metres += std::hypot(path[i].x - path[i - 1].x, path[i].y - path[i - 1].y);
+    radians += std::fabs(wheelchair_hw::normalizeAngle(path[i].theta - path[i - 1].theta));
+  }
+  return metres / speed + radians / turn_rate;
+}
+
 bool DrivablePath::clear(const Costmap& costmap, const Pose2D& pose, double margin) {
   if (costmap.footprintInCollision(pose)) return false;
   if (margin <= 0.0) return true;

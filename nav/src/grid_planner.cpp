@@ -51,23 +51,7 @@ GridPlanner::GridPlanner(Options options) : options_(options) {
   }
 }
 
-GridPlanner::Result GridPlanner::plan(const Costmap& costmap, const Pose2D& start, const Pose2D& goal) const {
-  const auto t0 = std::chrono::steady_clock::now();
-  Result result;
-  auto fail = [&](const std::string& reason) {
-    result.ok = false;
-    result.reason = reason;
-    result.time_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
-    return result;
-  };
-  if (!finite(start)) return fail("start pose is not finite");
-  if (!finite(goal)) return fail("goal pose is not finite");
-  int sx, sy, gx, gy;
-  if (!costmap.worldToCell(start.x, start.y, sx, sy)) return fail("start is outside the map");
-  if (!costmap.worldToCell(goal.x, goal.y, gx, gy)) return fail("goal is outside the map");
-
-  // Step factor per cost value; negative when blocked.
-  double factor[256];
+void GridPlanner::stepFactors(double factor[256]) const {
   for (int c = 0; c < 256; ++c) {
     if (c == Costmap::kUnknown) {
       factor[c] = options_.allow_unknown ? 1.0 + options_.cost_weight * options_.unknown_cost / 252.0 : -1.0;
@@ -75,42 +59,37 @@ GridPlanner::Result GridPlanner::plan(const Costmap& costmap, const Pose2D& star
       factor[c] = c >= options_.lethal_cost ? -1.0 : 1.0 + options_.cost_weight * c / 252.0;
     }
   }
+}
+
+int GridPlanner::search(const Costmap& costmap, int32_t s_index, int32_t g_index, const double factor[256],
+                        std::vector<double>& g, std::vector<int32_t>* parent) const {
   const std::vector<uint8_t>& costs = costmap.costs();
   const int w = costmap.width(), h = costmap.height();
   const double res = costmap.resolution();
-  const int32_t s_index = static_cast<int32_t>(costmap.index(sx, sy));
-  const int32_t g_index = static_cast<int32_t>(costmap.index(gx, gy));
-  auto blocked = [&](const char* what, int32_t i) -> std::string {
-    if (factor[costs[i]] >= 0.0) return "";
-    if (costs[i] == Costmap::kUnknown) return std::string(what) + " is in unknown space (allow_unknown is off)";
-    return std::string(what) + " is in an obstacle";
-  };
-  std::string why = blocked("start", s_index);
-  if (why.empty()) why = blocked("goal", g_index);
-  if (!why.empty()) return fail(why);
-
-  const bool astar = options_.algorithm == Algorithm::kAStar;
+  const bool astar = options_.algorithm == Algorithm::kAStar && g_index >= 0;
+  const int gx = g_index >= 0 ? g_index % w : 0, gy = g_index >= 0 ? g_index / w : 0;
   auto heuristic = [&](int32_t i) {
     if (!astar) return 0.0;
     const int dx = std::abs(i % w - gx), dy = std::abs(i / w - gy);
     return res * (std::max(dx, dy) + (M_SQRT2 - 1.0) * std::min(dx, dy));
   };
   const std::size_t n = costs.size();
-  std::vector<double> g(n, std::numeric_limits<double>::infinity());
-  std::vector<int32_t> parent(n, -1);
+  g.assign(n, std::numeric_limits<double>::infinity());
+  if (parent) parent->assign(n, -1);
   std::vector<uint8_t> closed(n, 0);
   std::priority_queue<Node, std::vector<Node>, Later> open;
   g[s_index] = 0.0;
   open.push({heuristic(s_index), 0.0, s_index});
   static const int kDx[8] = {1, -1, 0, 0, 1, 1, -1, -1};
   static const int kDy[8] = {0, 0, 1, -1, 1, -1, 1, -1};
+  int expanded = 0;
   while (!open.empty()) {
     const Node node = open.top();
     open.pop();
     const int32_t i = node.index;
     if (closed[i]) continue;
     closed[i] = 1;
-    ++result.expanded;
+    ++expanded;
     if (i == g_index) break;
     const int x = i % w, y = i / w;
     for (int k = 0; k < 8; ++k) {
@@ -129,12 +108,60 @@ GridPlanner::Result GridPlanner::plan(const Costmap& costmap, const Pose2D& star
       const double candidate = g[i] + step * f;
       if (candidate < g[j]) {
         g[j] = candidate;
-        parent[j] = i;
+        if (parent) (*parent)[j] = i;
         open.push({candidate + heuristic(j), candidate, j});
       }
     }
   }
-  if (!closed[g_index]) return fail("no path: goal unreachable");
+  return expanded;
+}
+
+std::vector<double> GridPlanner::costsFrom(const Costmap& costmap, const wheelchair_hw::Point2D& start) const {
+  if (!std::isfinite(start.x) || !std::isfinite(start.y)) return {};
+  int sx, sy;
+  if (!costmap.worldToCell(start.x, start.y, sx, sy)) return {};
+  double factor[256];
+  stepFactors(factor);
+  std::vector<double> g;
+  search(costmap, static_cast<int32_t>(costmap.index(sx, sy)), -1, factor, g, nullptr);
+  return g;
+}
+
+GridPlanner::Result GridPlanner::plan(const Costmap& costmap, const Pose2D& start, const Pose2D& goal) const {
+  const auto t0 = std::chrono::steady_clock::now();
+  Result result;
+  auto fail = [&](const std::string& reason) {
+    result.ok = false;
+    result.reason = reason;
+    result.time_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+    return result;
+  };
+  if (!finite(start)) return fail("start pose is not finite");
+  if (!finite(goal)) return fail("goal pose is not finite");
+  int sx, sy, gx, gy;
+  if (!costmap.worldToCell(start.x, start.y, sx, sy)) return fail("start is outside the map");
+  if (!costmap.worldToCell(goal.x, goal.y, gx, gy)) return fail("goal is outside the map");
+
+  double factor[256];
+  stepFactors(factor);
+  const std::vector<uint8_t>& costs = costmap.costs();
+  const int w = costmap.width();
+  const double res = costmap.resolution();
+  const int32_t s_index = static_cast<int32_t>(costmap.index(sx, sy));
+  const int32_t g_index = static_cast<int32_t>(costmap.index(gx, gy));
+  auto blocked = [&](const char* what, int32_t i) -> std::string {
+    if (factor[costs[i]] >= 0.0) return "";
+    if (costs[i] == Costmap::kUnknown) return std::string(what) + " is in unknown space (allow_unknown is off)";
+    return std::string(what) + " is in an obstacle";
+  };
+  std::string why = blocked("start", s_index);
+  if (why.empty()) why = blocked("goal", g_index);
+  if (!why.empty()) return fail(why);
+
+  std::vector<double> g;
+  std::vector<int32_t> parent;
+  result.expanded = search(costmap, s_index, g_index, factor, g, &parent);
+  if (!std::isfinite(g[g_index])) return fail("no path: goal unreachable");
   result.cost = g[g_index];
 
   std::vector<int32_t> cells;

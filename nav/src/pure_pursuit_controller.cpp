@@ -52,6 +52,12 @@ PurePursuitController::PurePursuitController(Options options) : options_(options
   if (!(o.collision_horizon_s >= 0.0)) throw std::invalid_argument("PurePursuitController: collision_horizon_s must be >= 0");
   positive(o.spot_tolerance_m, "spot_tolerance_m");
   positive(o.spot_yaw_tolerance, "spot_yaw_tolerance");
+  positive(o.align_lateral_m, "align_lateral_m");
+  if (!(o.align_margin_m >= 0.0)) throw std::invalid_argument("PurePursuitController: align_margin_m must be >= 0");
+  positive(o.creep_check_m, "creep_check_m");
+  if (!(o.creep_speed >= 0.0 && o.creep_speed <= o.desired_linear_velocity)) {
+    throw std::invalid_argument("PurePursuitController: creep_speed must be in [0, desired_linear_velocity]");
+  }
 }
 
 bool PurePursuitController::backwards(std::size_t i) const {
@@ -128,6 +134,16 @@ VelocityCommand PurePursuitController::limitAcceleration(const VelocityCommand& 
   v.linear = clamp(wanted.linear, current.linear - dv, current.linear + dv);
   v.angular = clamp(wanted.angular, current.angular - dw, current.angular + dw);
   return v;
+}
+
+bool PurePursuitController::pathClear(std::size_t from, std::size_t last, double distance, const Costmap& costmap) const {
+  double along = 0.0;
+  for (std::size_t i = from; i <= last && i < path_.size(); ++i) {
+    if (i > from) along += std::hypot(path_[i].x - path_[i - 1].x, path_[i].y - path_[i - 1].y);
+    if (along > distance) break;
+    if (costmap.footprintInCollision(path_[i])) return false;
+  }
+  return true;
 }
 
 bool PurePursuitController::arcCollides(const Pose2D& pose, const VelocityCommand& v, double max_distance,
@@ -214,16 +230,8 @@ PurePursuitController::Output PurePursuitController::compute(const Pose2D& pose,
   }
   progress_ = best;
 
-  const double speed = std::max(std::fabs(current.linear), 0.5 * o.desired_linear_velocity);
-  const double lookahead = clamp(speed * o.lookahead_time_s, o.min_lookahead_m, o.max_lookahead_m);
-  std::size_t target = progress_;
-  while (target < spot && std::hypot(path_[target].x - pose.x, path_[target].y - pose.y) < lookahead) {
-    ++target;
-  }
-  const Pose2D local = pose.between(path_[target]);
   // Backing: angles from the chair's back.
   const bool reverse = backwards(spot_ahead && progress_ == spot && progress_ > 0 ? progress_ - 1 : progress_);
-  const double angle = reverse ? std::atan2(-local.y, -local.x) : std::atan2(local.y, local.x);
   double to_spot = 1e9;
   if (spot_ahead) {
     to_spot = std::hypot(path_[spot].x - pose.x, path_[spot].y - pose.y);
@@ -244,11 +252,27 @@ PurePursuitController::Output PurePursuitController::compute(const Pose2D& pose,
     }
   }
 
-  VelocityCommand wanted;
-  const bool on_the_spot = std::fabs(angle) > o.rotate_to_heading_angle;
-  if (on_the_spot) {
-    wanted = {0.0, std::copysign(o.max_angular_velocity, angle)};
-  } else {
+  // The command towards the path point a lookahead ahead.
+  struct Aim {
+    VelocityCommand wanted;
+    double angle = 0.0;    // of the point off the heading (off the back when reversing)
+    double carrot = 0.0;   // distance to it
+    bool on_the_spot = false;
+  };
+  auto aim = [&](double lookahead) {
+    Aim a;
+    std::size_t target = progress_;
+    while (target < spot && std::hypot(path_[target].x - pose.x, path_[target].y - pose.y) < lookahead) {
+      ++target;
+    }
+    const Pose2D local = pose.between(path_[target]);
+    a.angle = reverse ? std::atan2(-local.y, -local.x) : std::atan2(local.y, local.x);
+    a.carrot = std::hypot(local.x, local.y);
+    a.on_the_spot = std::fabs(a.angle) > o.rotate_to_heading_angle;
+    if (a.on_the_spot) {
+      a.wanted = {0.0, std::copysign(o.max_angular_velocity, a.angle)};
+      return a;
+    }
     const double l2 = local.x * local.x + local.y * local.y;
     const double curvature = l2 > 1e-9 ? 2.0 * local.y / l2 : 0.0;
     double v = o.desired_linear_velocity;
@@ -275,27 +299,82 @@ PurePursuitController::Output PurePursuitController::compute(const Pose2D& pose,
       w = std::copysign(o.max_angular_velocity, w);
       v = std::fabs(curvature) > 1e-9 ? std::copysign(o.max_angular_velocity / std::fabs(curvature), v) : v;
     }
-    wanted = {v, w};
-  }
+    a.wanted = {v, w};
+    return a;
+  };
 
-  out.command = limitAcceleration(wanted, current, dt);
-  const double carrot = std::hypot(local.x, local.y);
-  if (costmap && arcCollides(pose, out.command, std::max(carrot, costmap->resolution()), *costmap)) {
-    // Too near a wall to turn on the spot: turn on the tightest forward arc
-    // instead, when that is clear for a while (it leads away from the wall).
-    if (on_the_spot && !reverse) {
-      const double w = std::copysign(o.max_angular_velocity, angle);
-      const VelocityCommand arc = limitAcceleration({o.max_angular_velocity * o.regulated_min_radius_m, w}, current, dt);
-      if (!arcCollides(pose, arc, 0.5, *costmap)) {
-        out.command = arc;
+  const double speed = std::max(std::fabs(current.linear), 0.5 * o.desired_linear_velocity);
+  double lookahead = clamp(speed * o.lookahead_time_s, o.min_lookahead_m, o.max_lookahead_m);
+  Aim a = aim(lookahead);
+  out.command = limitAcceleration(a.wanted, current, dt);
+  // The arc is checked up to the point aimed at, but never short of where
+  // the chair could stop.
+  auto collides = [&](const Aim& x, const VelocityCommand& command) {
+    const double stopping = command.linear * command.linear / (2.0 * o.max_linear_acceleration);
+    return arcCollides(pose, command, std::max({x.carrot, stopping + costmap->resolution(), costmap->resolution()}),
+                       *costmap);
+  };
+  if (costmap && collides(a, out.command)) {
+    // The arc to the point cuts a corner the path goes round (a narrow door
+    // met at an angle): aim at nearer points, down to min_lookahead_m / 4,
+    // so that the chair keeps to the path, which was planned clear.
+    bool found = false;
+    while (!found && o.shorter_lookahead && lookahead > 0.25 * o.min_lookahead_m + 1e-9) {
+      lookahead = std::max(0.25 * o.min_lookahead_m, 0.5 * lookahead);
+      const Aim nearer = aim(lookahead);
+      const VelocityCommand command = limitAcceleration(nearer.wanted, current, dt);
+      if (!collides(nearer, command)) {
+        a = nearer;
+        out.command = command;
+        found = true;
+      }
+    }
+    // Where the chair is on the path (within align_lateral_m) and how far it is turned off it.
+    const Pose2D& near = path_[progress_];
+    const double lateral = near.between(pose).y;
+    const double yaw_error = wheelchair_hw::normalizeAngle(near.theta - pose.theta);
+    const bool on_path = std::fabs(lateral) <= o.align_lateral_m;
+    if (!found && o.align_when_blocked && on_path && std::fabs(yaw_error) > o.spot_yaw_tolerance &&
+        std::fabs(yaw_error) <= o.rotate_to_heading_angle &&
+        DrivablePath::turnFree(*costmap, pose.x, pose.y, pose.theta, near.theta, o.align_margin_m)) {
+      // Turned a little off the path: in a tight door a few degrees swing the
+      // front corners out by centimetres. Turn to the path's heading on the
+      // spot (its straight runs are clear along that heading).
+      const double w = std::min(o.max_angular_velocity, std::sqrt(2.0 * o.max_angular_acceleration * std::fabs(yaw_error)));
+      out.command = limitAcceleration({0.0, std::copysign(w, yaw_error)}, current, dt);
+      out.status = Status::kFollowing;
+      return out;
+    }
+    if (!found && o.creep_speed > 0.0 && on_path && std::fabs(yaw_error) <= o.spot_yaw_tolerance &&
+        pathClear(progress_, spot, o.creep_check_m, *costmap)) {
+      // On the path and along it: a path planned with no margin to spare (a
+      // door the chair just fits) has no room for the arc's deviation. Creep
+      // along it while its next creep_check_m are clear of the footprint.
+      const Aim nearest = aim(0.25 * o.min_lookahead_m);
+      if (!nearest.on_the_spot && std::fabs(nearest.wanted.linear) > 1e-6) {
+        const double scale = std::min(1.0, o.creep_speed / std::fabs(nearest.wanted.linear));
+        out.command = limitAcceleration({nearest.wanted.linear * scale, nearest.wanted.angular * scale}, current, dt);
         out.status = Status::kFollowing;
         return out;
       }
     }
-    out.status = Status::kBlocked;
-    out.reason = "obstacle on the path ahead";
-    out.command = limitAcceleration({}, current, dt);
-    return out;
+    if (!found) {
+      // Too near a wall to turn on the spot: turn on the tightest forward arc
+      // instead, when that is clear for a while (it leads away from the wall).
+      if (a.on_the_spot && !reverse) {
+        const double w = std::copysign(o.max_angular_velocity, a.angle);
+        const VelocityCommand arc = limitAcceleration({o.max_angular_velocity * o.regulated_min_radius_m, w}, current, dt);
+        if (!arcCollides(pose, arc, 0.5, *costmap)) {
+          out.command = arc;
+          out.status = Status::kFollowing;
+          return out;
+        }
+      }
+      out.status = Status::kBlocked;
+      out.reason = "obstacle on the path ahead";
+      out.command = limitAcceleration({}, current, dt);
+      return out;
+    }
   }
   out.status = Status::kFollowing;
   return out;

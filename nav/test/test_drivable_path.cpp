@@ -96,5 +96,23 @@ TEST(DrivablePath, SmallTurnsAreLeftToTheController) {
   EXPECT_THROW(DrivablePath(0.0, 0.2), std::invalid_argument);
 }
 
+TEST(DrivablePath, DriveTimeCountsTheWayAndEveryTurn) {
+  DrivablePath b(0.05, 0.2);
+  b.start({0.0, 0.0, 0.0});
+  b.driveTo(2.0, 0.0);
+  b.turnTo(M_PI / 2, false);
+  b.driveTo(2.0, 1.0);
+  const std::vector<Pose2D>& path = b.poses();
+  // 3 m at 0.5 m/s and a quarter turn at 0.25 rad/s, from the path's own start.
+  EXPECT_NEAR(DrivablePath::driveTime(path, 0, path.front(), 0.5, 0.25), 6.0 + M_PI / 2 / 0.25, 1e-9);
+  // A chair facing the other way first turns half round to the first pose's heading.
+  EXPECT_NEAR(DrivablePath::driveTime(path, 0, {0.0, 0.0, M_PI}, 0.5, 0.25), 6.0 + 1.5 * M_PI / 0.25, 1e-9);
+  // From the middle of the first run: the rest only, plus the way to that pose.
+  std::size_t mid = 0;
+  while (path[mid].x < 1.0 - 1e-9) ++mid;
+  EXPECT_NEAR(DrivablePath::driveTime(path, mid, {0.9, 0.0, 0.0}, 0.5, 0.25), (0.1 + 2.0) / 0.5 + M_PI / 2 / 0.25, 1e-9);
+  EXPECT_EQ(DrivablePath::driveTime(path, path.size(), path.front(), 0.5, 0.25), 0.0);
+}
+
 }  // namespace
 }  // namespace wheelchair_nav

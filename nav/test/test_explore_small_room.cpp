@@ -63,7 +63,7 @@ TEST(ExploreSmallRoom, ExploresUntilNoFrontierIsLeft) {
                     << (statuses.empty() ? "none" : statuses.back()) << ")";
   bool no_frontier = false;
   for (const std::string& s : statuses) no_frontier = no_frontier || s == "exploration done: no frontier left";
-  EXPECT_TRUE(no_frontier);
+  EXPECT_TRUE(no_frontier) << "last status: " << statuses.back();
   ASSERT_TRUE(have_map);
   // The room's floor: 20 x 8 m less the chair's own blind spots; at 5 cm, 64,000 cells.
   int free_cells = 0;

@@ -2,6 +2,8 @@
 // x = 0 to 6 m, unknown beyond both ends (two frontiers of the same size).
 #include <gtest/gtest.h>
 
+#include <cmath>
+
 #include "wheelchair_nav/explorer.h"
 
 namespace wheelchair_nav {
@@ -72,6 +74,55 @@ TEST_F(ExplorerInCorridor, AnAbortedGoalIsBlacklistedAndTheOtherFrontierFollows)
   d = explorer.update(map, costmap, {2.0, 1.0, 0.0}, 4.0, Navigator::State::kAborted);
   EXPECT_EQ(d.kind, Explorer::Decision::Kind::kDone);
   EXPECT_EQ(d.reason, "no frontier with a reachable goal left");
+}
+
+// The corridor with a room above it, 2 x 1 m, open to the unknown above, and
+// joined to the corridor only by a 0.3 m gap in its wall: the room's frontier
+// is the nearest, but the chair cannot get there.
+OccupancyGrid corridorWithPocket() {
+  OccupancyGrid map(160, 80, 0.05, -1.0, 0.0, OccupancyGrid::kUnknown);
+  const OccupancyGrid c = corridor();
+  for (int y = 0; y < 40; ++y) {
+    for (int x = 0; x < 160; ++x) map.set(x, y, c.at(x, y));
+  }
+  for (int x = 78; x < 84; ++x) map.set(x, 39, OccupancyGrid::kFree);  // the gap
+  for (int y = 40; y < 60; ++y) {
+    for (int x = 58; x < 102; ++x) {
+      map.set(x, y, x == 58 || x == 101 ? OccupancyGrid::kOccupied : OccupancyGrid::kFree);
+    }
+  }
+  return map;
+}
+
+TEST(Explorer, AFrontierTheChairCannotReachIsPassedOver) {
+  const OccupancyGrid map = corridorWithPocket();
+  const Costmap costmap(map, Costmap::Options());
+  const Pose2D chair{3.0, 1.0, M_PI / 2};
+  // As explore_lite (the default): the room's frontier, nearest, is the goal;
+  // its goal pose fits the footprint, but no way through the gap does.
+  Explorer anywhere;
+  Explorer::Decision d = anywhere.update(map, costmap, chair, 0.0, Navigator::State::kIdle);
+  ASSERT_EQ(d.kind, Explorer::Decision::Kind::kNewGoal);
+  EXPECT_EQ(d.frontiers, 3u);
+  EXPECT_GT(d.goal.y, 2.0);
+  EXPECT_FALSE(costmap.footprintInCollision(d.goal));
+  int cx = 0, cy = 0;
+  ASSERT_TRUE(costmap.worldToCell(d.goal.x, d.goal.y, cx, cy));
+  EXPECT_TRUE(std::isinf(anywhere.reachFrom(costmap, chair)[costmap.index(cx, cy)]));
+  // With reachable_goals the goal for that frontier is one the chair can get
+  // to: in the corridor below the gap, facing it, from where the sensors look
+  // through; with goal_path_distance it still costs the least.
+  Explorer::Options o;
+  o.reachable_goals = true;
+  o.goal_path_distance = true;
+  Explorer explorer(o);
+  d = explorer.update(map, costmap, chair, 0.0, Navigator::State::kIdle);
+  ASSERT_EQ(d.kind, Explorer::Decision::Kind::kNewGoal);
+  EXPECT_LT(d.goal.y, 2.0);
+  EXPECT_NEAR(d.goal.x, 3.05, 0.2);
+  EXPECT_NEAR(d.goal.theta, M_PI / 2, 0.2);
+  ASSERT_TRUE(costmap.worldToCell(d.goal.x, d.goal.y, cx, cy));
+  EXPECT_TRUE(std::isfinite(explorer.reachFrom(costmap, chair)[costmap.index(cx, cy)]));
 }
 
 TEST(Explorer, BadOptionsAreNamed) {

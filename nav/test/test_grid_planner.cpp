@@ -30,6 +30,16 @@ GridPlanner planner(GridPlanner::Algorithm algorithm, bool smooth = true) {
   return GridPlanner(o);
 }
 
+// 6 x 6 m of floor with a closed room (3 to 5 m on both axes) in it.
+OccupancyGrid closedRoom() {
+  OccupancyGrid g = freeGrid(120, 120);
+  fillRect(g, 60, 60, 100, 61, OccupancyGrid::kOccupied);
+  fillRect(g, 60, 99, 100, 100, OccupancyGrid::kOccupied);
+  fillRect(g, 60, 60, 61, 100, OccupancyGrid::kOccupied);
+  fillRect(g, 99, 60, 100, 100, OccupancyGrid::kOccupied);
+  return g;
+}
+
 // Every pose of the path keeps the chair's centre out of inscribed cells.
 void expectClear(const Costmap& cm, const GridPlanner::Result& r) {
   for (const Pose2D& p : r.path) ASSERT_LT(cm.costAt(p.x, p.y), Costmap::kInscribed) << p.x << " " << p.y;
@@ -125,12 +135,7 @@ TEST(GridPlanner, SameCellGivesStartAndGoal) {
 }
 
 TEST(GridPlanner, UnreachableGoalInAClosedRoom) {
-  OccupancyGrid g = freeGrid(120, 120);
-  fillRect(g, 60, 60, 100, 61, OccupancyGrid::kOccupied);
-  fillRect(g, 60, 99, 100, 100, OccupancyGrid::kOccupied);
-  fillRect(g, 60, 60, 61, 100, OccupancyGrid::kOccupied);
-  fillRect(g, 99, 60, 100, 100, OccupancyGrid::kOccupied);
-  const Costmap cm(g);
+  const Costmap cm(closedRoom());
   for (auto algorithm : {GridPlanner::Algorithm::kAStar, GridPlanner::Algorithm::kDijkstra}) {
     const GridPlanner::Result r = planner(algorithm).plan(cm, {1.0, 1.0, 0.0}, {4.0, 4.0, 0.0});
     EXPECT_FALSE(r.ok);
@@ -212,4 +217,32 @@ TEST(GridPlanner, BadOptionsAreNamed) {
   EXPECT_NE(error([](GridPlanner::Options& o) { o.lethal_cost = 255; }).find("lethal_cost"), std::string::npos);
   EXPECT_NE(error([](GridPlanner::Options& o) { o.cost_weight = -1.0; }).find("cost_weight"), std::string::npos);
   EXPECT_NE(error([](GridPlanner::Options& o) { o.unknown_cost = 300; }).find("unknown_cost"), std::string::npos);
+}
+
+TEST(GridPlanner, CostsFromTheStartReachEveryOpenCellAndNoneInAClosedRoom) {
+  const Costmap cm(closedRoom());
+  GridPlanner::Options o;
+  o.algorithm = GridPlanner::Algorithm::kDijkstra;
+  o.cost_weight = 0.0;
+  const GridPlanner lengths(o);
+  const std::vector<double> d = lengths.costsFrom(cm, {1.0, 1.0});
+  ASSERT_EQ(d.size(), cm.costs().size());
+  int sx, sy, cx, cy;
+  ASSERT_TRUE(cm.worldToCell(1.0, 1.0, sx, sy));
+  EXPECT_EQ(d[cm.index(sx, sy)], 0.0);
+  // Along a row and a diagonal of open cells: 0.05 m and 0.05 * sqrt(2) m a step.
+  EXPECT_NEAR(d[cm.index(sx + 40, sy)], 40 * 0.05, 1e-9);
+  EXPECT_NEAR(d[cm.index(sx + 30, sy + 30)], 30 * 0.05 * std::sqrt(2.0), 1e-9);
+  // Inside the closed room: nothing; its walls neither.
+  ASSERT_TRUE(cm.worldToCell(4.0, 4.0, cx, cy));
+  EXPECT_TRUE(std::isinf(d[cm.index(cx, cy)]));
+  EXPECT_TRUE(std::isinf(d[cm.index(60, 80)]));
+  // The same length as a plan's cost with the same options.
+  const GridPlanner::Result r = lengths.plan(cm, {1.0, 1.0, 0.0}, {5.5, 1.0, 0.0});
+  ASSERT_TRUE(r.ok) << r.reason;
+  ASSERT_TRUE(cm.worldToCell(5.5, 1.0, cx, cy));
+  EXPECT_NEAR(d[cm.index(cx, cy)], r.cost, 1e-9);
+  // Off the map or not finite: empty.
+  EXPECT_TRUE(lengths.costsFrom(cm, {-1.0, 1.0}).empty());
+  EXPECT_TRUE(lengths.costsFrom(cm, {std::nan(""), 1.0}).empty());
 }

@@ -109,6 +109,7 @@ TEST(Navigator, BackgroundReplansLeaveTheControlLoopRunning) {
   o.replan_interval_s = 2.0;
   o.replan_time_limit_s = 0.2;
   o.planner.refine_time_s = 1.0;  // each replan takes its whole time limit (wall)
+  o.keep_current_path = false;    // every replan's path is taken
   Navigator nav(o);
   int steps_while_replanning = 0, replans = 0, paths_taken = 0;
   bool was_replanning = false;
@@ -212,6 +213,67 @@ TEST(Navigator, APeriodicReplanThatRunsOutOfTimeKeepsThePath) {
   EXPECT_THROW(Navigator([] {
                  Navigator::Options bad;
                  bad.replan_time_limit_s = -1.0;
+                 return bad;
+               }()),
+               std::invalid_argument);
+}
+
+bool samePath(const std::vector<Pose2D>& a, const std::vector<Pose2D>& b) {
+  if (a.size() != b.size()) return false;
+  for (std::size_t i = 0; i < a.size(); ++i) {
+    if (a[i].x != b[i].x || a[i].y != b[i].y || a[i].theta != b[i].theta) return false;
+  }
+  return true;
+}
+
+// Lattice paths, replanned every 2 s: a replan not quicker to drive by
+// replan_min_gain_s leaves the path as it is; one that finds the rest of the
+// path blocked replaces it.
+TEST(Navigator, APeriodicReplanKeepsThePathUnlessItIsQuickerOrThePathIsBlocked) {
+  const OccupancyGrid map = room(1.4);
+  const Pose2D start{2.0, 2.0, 0.0}, goal{10.0, 6.0, M_PI / 2};
+  for (bool keep : {true, false}) {
+    Costmap costmap(map);
+    Navigator::Options o;
+    o.use_lattice_planner = true;
+    o.replan_interval_s = 2.0;
+    o.keep_current_path = keep;
+    o.replan_min_gain_s = 10.0;
+    Navigator nav(o);
+    std::vector<Pose2D> first, second, third;
+    wheelchair_hw::Point2D obstacle{};
+    const Outcome r = navigate(map, costmap, nav, start, goal, 120.0, [&](double t, Costmap& c) {
+      if (std::fabs(t - 1.0) < 1e-6) first = nav.path();
+      if (std::fabs(t - 2.5) < 1e-6) {
+        second = nav.path();
+        if (!keep) return;
+        // An obstacle on the rest of the path, 3 m on from the chair.
+        const std::vector<Pose2D>& path = nav.path();
+        double along = 0.0;
+        for (std::size_t i = 1; i < path.size() && along < 3.0; ++i) {
+          along += std::hypot(path[i].x - path[i - 1].x, path[i].y - path[i - 1].y);
+          obstacle = {path[i].x, path[i].y};
+        }
+        c.markPoints({obstacle, {obstacle.x + 0.05, obstacle.y}, {obstacle.x, obstacle.y + 0.05}});
+      }
+      if (std::fabs(t - 4.5) < 1e-6) third = nav.path();
+    });
+    EXPECT_EQ(r.state, Navigator::State::kSucceeded) << r.reason;
+    EXPECT_EQ(r.collisions, 0);
+    ASSERT_FALSE(first.empty());
+    if (keep) {
+      EXPECT_TRUE(samePath(second, first));  // the replan at 2 s was not 10 s quicker
+      // The replan at 4 s found the obstacle on the path: a new path, clear of it.
+      ASSERT_FALSE(third.empty());
+      EXPECT_FALSE(samePath(third, first));
+      for (const Pose2D& p : third) EXPECT_FALSE(costmap.footprintInCollision(p)) << p.x << ", " << p.y;
+    } else {
+      EXPECT_FALSE(samePath(second, first));  // every replan's path is taken
+    }
+  }
+  EXPECT_THROW(Navigator([] {
+                 Navigator::Options bad;
+                 bad.replan_min_gain_s = -1.0;
                  return bad;
                }()),
                std::invalid_argument);

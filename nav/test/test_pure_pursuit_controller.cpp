@@ -44,17 +44,16 @@ struct DriveResult {
   double max_linear = 0.0, max_angular = 0.0, max_linear_accel = 0.0;
 };
 
-// Drives from start along the grid planner's path to goal at 20 Hz, for at most limit_s.
-DriveResult drive(const OccupancyGrid& map, Costmap& costmap, const Pose2D& start, const Pose2D& goal, double limit_s,
-          const std::function<void(double, Costmap&)>& during = {}) {
+// Drives from start along `path` at 20 Hz, for at most limit_s.
+DriveResult driveAlong(const OccupancyGrid& map, Costmap& costmap, const Pose2D& start,
+                       const std::vector<Pose2D>& path, const PurePursuitController::Options& options, double limit_s,
+                       const std::function<void(double, Costmap&)>& during = {}) {
   auto world = std::make_shared<wheelchair_sim::GridWorld>("room", map);
   wheelchair_sim::Simulation::Options so;
   so.start = start;
   wheelchair_sim::Simulation sim(world, wheelchair_hw::WheelchairModel(), {}, wheelchair_sim::OdometryNoise::create("none"), so);
-  const GridPlanner::Result plan = GridPlanner().plan(costmap, start, goal);
-  EXPECT_TRUE(plan.ok) << plan.reason;
-  PurePursuitController controller(PurePursuitController::Options::fromModel(wheelchair_hw::WheelchairModel()));
-  controller.setPath(plan.path);
+  PurePursuitController controller(options);
+  controller.setPath(path);
   DriveResult r;
   VelocityCommand command, last_velocity;
   const double dt = 0.05;
@@ -77,6 +76,15 @@ DriveResult drive(const OccupancyGrid& map, Costmap& costmap, const Pose2D& star
   r.end = sim.groundTruth();
   r.collisions = sim.collisions();
   return r;
+}
+
+// Drives from start along the grid planner's path to goal.
+DriveResult drive(const OccupancyGrid& map, Costmap& costmap, const Pose2D& start, const Pose2D& goal, double limit_s,
+                  const std::function<void(double, Costmap&)>& during = {}) {
+  const GridPlanner::Result plan = GridPlanner().plan(costmap, start, goal);
+  EXPECT_TRUE(plan.ok) << plan.reason;
+  return driveAlong(map, costmap, start, plan.path,
+                    PurePursuitController::Options::fromModel(wheelchair_hw::WheelchairModel()), limit_s, during);
 }
 
 TEST(PurePursuitController, DrivesThroughTheDoorToTheGoal) {
@@ -156,6 +164,54 @@ TEST(PurePursuitController, WithNoRoomToTurnToTheGoalsHeadingItStopsThere) {
   const PurePursuitController::Output turning = controller.compute({3.0, 3.0, 0.0}, {}, 0.05, &open_floor);
   EXPECT_EQ(turning.status, PurePursuitController::Status::kRotatingToGoal);
   EXPECT_GT(turning.command.angular, 0.0);
+}
+
+// A wall at x = 6 with a door the 0.65 m wide chair just fits through: the
+// free cells span 0.7 m (y = 3.65..4.35), and the footprint counts the cells
+// within half a cell of its edge.
+OccupancyGrid wallWithNarrowDoor() {
+  OccupancyGrid g(240, 160, 0.05, 0.0, 0.0, OccupancyGrid::kFree);
+  for (int x = 0; x < 240; ++x) {
+    for (int y = 0; y < 160; ++y) {
+      const double cy = (y + 0.5) * 0.05;
+      const bool border = x < 2 || y < 2 || x >= 238 || y >= 158;
+      const bool wall = x >= 119 && x <= 121 && std::fabs(cy - 4.0) >= 0.375;
+      if (border || wall) g.set(x, y, OccupancyGrid::kOccupied);
+    }
+  }
+  return g;
+}
+
+std::vector<Pose2D> straightPath(const Pose2D& from, double to_x) {
+  std::vector<Pose2D> path;
+  for (double x = from.x; x <= to_x + 1e-9; x += 0.05) path.emplace_back(x, from.y, from.theta);
+  return path;
+}
+
+// A straight path through the door's middle, as the lattice planner gives it,
+// from a chair in front of the door a centimetre off the path and turned off
+// it by two degrees.
+TEST(PurePursuitController, KeepsToAPathThroughADoorItJustFits) {
+  const OccupancyGrid map = wallWithNarrowDoor();
+  const std::vector<Pose2D> path = straightPath({5.25, 4.0, 0.0}, 8.5);
+  const Pose2D start{5.25, 4.01, 2.0 * M_PI / 180.0};
+  const auto defaults = PurePursuitController::Options::fromModel(wheelchair_hw::WheelchairModel());
+  Costmap costmap(map);
+  for (const Pose2D& p : path) ASSERT_FALSE(costmap.footprintInCollision(p)) << p.x;
+  ASSERT_FALSE(costmap.footprintInCollision(start));
+  const DriveResult r = driveAlong(map, costmap, start, path, defaults, 60.0);
+  ASSERT_TRUE(r.reached) << "ended at " << r.end.x << ", " << r.end.y;
+  EXPECT_EQ(r.collisions, 0);
+  // Without aiming nearer, aligning and creeping, the arc to the lookahead
+  // point clips the door frame: the chair stays in front of the door.
+  auto stopping = defaults;
+  stopping.shorter_lookahead = false;
+  stopping.align_when_blocked = false;
+  stopping.creep_speed = 0.0;
+  const DriveResult stopped = driveAlong(map, costmap, start, path, stopping, 60.0);
+  EXPECT_FALSE(stopped.reached);
+  EXPECT_TRUE(stopped.blocked);
+  EXPECT_LT(stopped.end.x, 5.3);
 }
 
 TEST(PurePursuitController, NoPathAndBadInput) {

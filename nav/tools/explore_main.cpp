@@ -6,9 +6,12 @@
 //   explore [--world NAME] [--slam BACKEND] [--slam-config YAML] [--time-limit S]
 //           [--seed N] [--planner grid|ompl|lattice] [--plan-time S] [--replan-time S] [--guide-fallback on|off]
 //           [--lattice-fallback on|off] [--lattice-reverse on|off] [--lattice-expansions N]
-//           [--recover-when-out-of-time on|off] [--frontier-distance straight|path]
+//           [--lattice-rotation-cost M] [--lattice-spot-turn RAD]
+//           [--recover-when-out-of-time on|off] [--keep-current-path on|off]
+//           [--shorter-lookahead on|off] [--align-when-blocked on|off] [--creep-speed V]
+//           [--frontier-distance straight|path|goal] [--reachable-goals on|off]
 //           [--max-range M] [--sensors YAML]
-//           [--potential-scale K] [--gain-scale K] [--min-frontier-size M] [--out DIR]
+//           [--potential-scale K] [--gain-scale K] [--min-frontier-size M] [--switch-margin K] [--out DIR]
 //
 // --plan-time: the OMPL planner's limit per goal plan (wall s; default 0.5);
 // --replan-time: its limit for the replans while following (default: --plan-time).
@@ -20,11 +23,26 @@
 // expanded (default 60000; its time limit is then a 10 s safety net), so that
 // its paths do not depend on the machine's speed or load; 0: its time limit
 // alone (0.5 s), as on the chair.
+// --lattice-rotation-cost: its cost of turning on the spot (m per rad; default 0.5);
+// --lattice-spot-turn: its smallest turn made on the spot (rad; default 0.2).
 // --recover-when-out-of-time off: a blocked path whose replan runs out of the
 // planner's budget aborts the goal at once instead of recovering (default on).
-// --frontier-distance path: frontiers cost by the way there through free space
-// instead of the straight line (explore_lite's; the default).
+// --keep-current-path on: a periodic replan's path replaces the current one only
+// when that is blocked or the new one is 2 s quicker to drive (default off).
+// --shorter-lookahead off: a controller arc that collides stops the chair at
+// once (default on: it first aims at nearer points of the path).
+// --align-when-blocked off: nor does it then turn to the path's heading when
+// it is on the path but turned off it (default on).
+// --creep-speed: nor, so aligned, creep along the path at V m/s while the path's
+// next 0.3 m are clear (default 0.1; 0: never).
+// --frontier-distance: what a frontier's cost counts as its distance: straight
+// (the default, explore_lite's), the straight line to it; path, the way to it
+// through the map's free cells; goal, the way to its goal through the costmap
+// (it turns --reachable-goals on).
+// --reachable-goals on: goals only where the chair's centre can get to through
+// the costmap's open cells (default off).
 // --potential-scale, --gain-scale, --min-frontier-size: the frontier cost, as explore_lite's.
+// --switch-margin: another frontier replaces the goal's only when its cost is lower by this much.
 //
 // With --out, DIR gets the SLAM map (map.yaml/.pgm, map.png), path.png (SLAM,
 // ground truth, odometry), the trajectories in the world frame as TUM files
@@ -170,10 +188,29 @@ int main(int argc, char** argv) {
       else if (k == "--plan-time") o.navigator.planner.time_limit_s = wheelchair_hw::UsageError::positiveNumber(k, v);
       else if (k == "--replan-time") o.navigator.replan_time_limit_s = wheelchair_hw::UsageError::positiveNumber(k, v);
       else if (k == "--potential-scale") o.explorer.frontiers.potential_scale = wheelchair_hw::UsageError::nonNegativeNumber(k, v);
+      else if (k == "--switch-margin") o.explorer.switch_margin = wheelchair_hw::UsageError::nonNegativeNumber(k, v);
       else if (k == "--gain-scale") o.explorer.frontiers.gain_scale = wheelchair_hw::UsageError::nonNegativeNumber(k, v);
       else if (k == "--frontier-distance") {
-        if (v != "straight" && v != "path") throw wheelchair_hw::UsageError("--frontier-distance: straight or path");
+        if (v != "goal" && v != "straight" && v != "path") {
+          throw wheelchair_hw::UsageError("--frontier-distance: straight, path or goal");
+        }
+        o.explorer.goal_path_distance = v == "goal";
+        if (v == "goal") o.explorer.reachable_goals = true;
         o.explorer.frontiers.path_distance = v == "path";
+      } else if (k == "--shorter-lookahead") {
+        o.navigator.controller.shorter_lookahead = wheelchair_hw::UsageError::onOff(k, v);
+      } else if (k == "--align-when-blocked") {
+        o.navigator.controller.align_when_blocked = wheelchair_hw::UsageError::onOff(k, v);
+      } else if (k == "--lattice-rotation-cost") {
+        o.navigator.lattice.rotation_cost_m = wheelchair_hw::UsageError::nonNegativeNumber(k, v);
+      } else if (k == "--keep-current-path") {
+        o.navigator.keep_current_path = wheelchair_hw::UsageError::onOff(k, v);
+      } else if (k == "--lattice-spot-turn") {
+        o.navigator.lattice.spot_turn_rad = wheelchair_hw::UsageError::nonNegativeNumber(k, v);
+      } else if (k == "--creep-speed") {
+        o.navigator.controller.creep_speed = wheelchair_hw::UsageError::nonNegativeNumber(k, v);
+      } else if (k == "--reachable-goals") {
+        o.explorer.reachable_goals = wheelchair_hw::UsageError::onOff(k, v);
       } else if (k == "--min-frontier-size") o.explorer.frontiers.min_frontier_size = wheelchair_hw::UsageError::nonNegativeNumber(k, v);
       else if (k == "--max-range") o.max_range_m = wheelchair_hw::UsageError::positiveNumber(k, v);
       else if (k == "--sensors") o.sensors = v;

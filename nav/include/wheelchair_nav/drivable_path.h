@@ -35,6 +35,11 @@ class DrivablePath {
 
   // The length of a path's positions (m).
   static double length(const std::vector<wheelchair_hw::Pose2D>& path);
+  // How long a chair at `pose` takes to drive path[from..] at `speed` (m/s),
+  // turning at `turn_rate` (rad/s): first to path[from]'s heading, then
+  // through every change of heading along it (s).
+  static double driveTime(const std::vector<wheelchair_hw::Pose2D>& path, std::size_t from,
+                          const wheelchair_hw::Pose2D& pose, double speed, double turn_rate);
   // Whether the footprint at `pose` is clear, and keeps `margin` (m) from
   // every lethal cell (0: only clear).
   static bool clear(const Costmap& costmap, const wheelchair_hw::Pose2D& pose, double margin = 0.0);

@@ -1,12 +1,14 @@
 #pragma once
 
 #include <string>
+#include <vector>
 
 #include "wheelchair_hw/occupancy_grid.h"
 #include "wheelchair_hw/pose2d.h"
 #include "wheelchair_nav/costmap.h"
 #include "wheelchair_nav/frontier_blacklist.h"
 #include "wheelchair_nav/frontier_search.h"
+#include "wheelchair_nav/grid_planner.h"
 #include "wheelchair_nav/navigator.h"
 
 namespace wheelchair_nav {
@@ -36,6 +38,14 @@ class Explorer {
     int blacklist_retries = 2;
     double time_limit_s = 0.0;         // 0: none
     double max_backoff_m = 2.0;        // how far a goal may sit from its frontier
+    // Goals only where the chair's centre can get to from where it is: known
+    // free costmap cells below the inscribed cost, connected to the chair's
+    // (the grid planner's rules). A frontier seen under furniture or in a
+    // pocket too narrow to enter is then passed over without a failed plan.
+    bool reachable_goals = false;
+    // A frontier's distance in its cost is the length of that way to its goal
+    // instead of the straight line to the frontier (with reachable_goals).
+    bool goal_path_distance = false;
   };
 
   struct Decision {
@@ -59,14 +69,32 @@ class Explorer {
   const Options& options() const { return options_; }
 
   // The goal for a frontier: false when no pose near it fits the footprint.
+  // With `reach` (GridPlanner::costsFrom the chair), only a pose in a cell it
+  // reaches; `distance` is then its value there.
   bool goalFor(const FrontierSearch::Frontier& frontier, const Costmap& costmap, const wheelchair_hw::Pose2D& robot,
-               wheelchair_hw::Pose2D& goal) const;
+               wheelchair_hw::Pose2D& goal, const std::vector<double>* reach = nullptr, double* distance = nullptr) const;
+
+  // The ways from the chair's position through the costmap (reachable_goals):
+  // from its cell, or when that is blocked (the chair close to a wall) the
+  // least costly open cell under its footprint's circumscribed circle.
+  std::vector<double> reachFrom(const Costmap& costmap, const wheelchair_hw::Pose2D& robot) const;
 
  private:
   void dropGoal(const std::string& why);
+  struct Choice {
+    const FrontierSearch::Frontier* frontier = nullptr;
+    wheelchair_hw::Pose2D goal;
+    double cost = 0.0;
+  };
+  // A frontier's cost by the way to its goal (goal_path_distance).
+  double goalCost(const FrontierSearch::Frontier& f, double way) const;
+  // The lowest-cost frontier with a goal, by goalCost().
+  Choice bestByGoalPath(const std::vector<FrontierSearch::Frontier>& frontiers, const Costmap& costmap,
+                        const wheelchair_hw::Pose2D& robot, const std::vector<double>& reach) const;
 
   Options options_;
   FrontierSearch search_;
+  GridPlanner reach_;  // Dijkstra for reachFrom()
   FrontierBlacklist blacklist_;
   bool started_ = false;
   double start_time_ = 0.0;

@@ -1,8 +1,10 @@
 #pragma once
 
+#include <cstdint>
 #include <string>
 #include <vector>
 
+#include "wheelchair_hw/polygon.h"
 #include "wheelchair_hw/pose2d.h"
 #include "wheelchair_nav/costmap.h"
 
@@ -49,9 +51,21 @@ class GridPlanner {
   // Never throws for bad poses: they give !ok with a reason.
   Result plan(const Costmap& costmap, const wheelchair_hw::Pose2D& start, const wheelchair_hw::Pose2D& goal) const;
 
+  // The search's cost from `start` to every cell (row-major like the
+  // costmap; infinity where no path goes), with the options' step rules: with
+  // cost_weight 0, the length of the shortest way there (m). Empty when the
+  // start is off the map or not finite; the start's own cell may be blocked.
+  std::vector<double> costsFrom(const Costmap& costmap, const wheelchair_hw::Point2D& start) const;
+
   const Options& options() const { return options_; }
 
  private:
+  // Step factor per cost value (negative: blocked).
+  void stepFactors(double factor[256]) const;
+  // Dijkstra / A* from s_index until g_index is closed (or every cell, with g_index -1).
+  int search(const Costmap& costmap, int32_t s_index, int32_t g_index, const double factor[256], std::vector<double>& g,
+             std::vector<int32_t>* parent) const;
+
   Options options_;
 };
 

@@ -54,6 +54,13 @@ class Navigator {
     // No periodic replans this near the goal: a new path there only moves
     // the last few centimetres about.
     double replan_min_distance_m = 1.0;
+    // A periodic replan's path replaces the current one only when the rest of
+    // the current one is no longer clear, or the new one is quicker to drive
+    // by replan_min_gain_s (DrivablePath::driveTime): a lattice path from
+    // where the chair is now often starts with turns the current one had
+    // behind it. Off: every periodic replan's path is taken.
+    bool keep_current_path = false;
+    double replan_min_gain_s = 2.0;
     double blocked_replan_s = 1.0;    // blocked this long: replan
     // No progress in this long: recover. Progress is moving progress_distance_m
     // from where the chair was when it last made progress, or, at the goal's
@@ -142,6 +149,9 @@ class Navigator {
   Output step(const wheelchair_hw::Pose2D& pose, double pose_stamp, const wheelchair_hw::VelocityCommand& velocity,
               double now, double dt, const Costmap& costmap);
   bool madeProgress(const wheelchair_hw::Pose2D& pose);
+  // A periodic replan's `path` is not worth taking over the current one (keep_current_path).
+  bool keepCurrentPath(const wheelchair_hw::Pose2D& pose, const std::vector<wheelchair_hw::Pose2D>& path,
+                       const Costmap& costmap) const;
   // Leaves a background replan to finish on its own; its result is not used.
   void dropPendingReplan();
   Output abort(const std::string& why, const wheelchair_hw::VelocityCommand& velocity, double dt);

@@ -45,6 +45,20 @@ class PurePursuitController {
     // The arc of the command is checked this far ahead (s) with the footprint,
     // but not beyond the lookahead point.
     double collision_horizon_s = 1.5;
+    // When that arc collides, aim at nearer points of the path (halving the
+    // lookahead down to min_lookahead_m / 4) before stopping as blocked.
+    bool shorter_lookahead = true;
+    // Then, when the chair is within align_lateral_m of the path but turned
+    // off its heading, turn on the spot to that heading (where the turn keeps
+    // align_margin_m from obstacles) before stopping.
+    bool align_when_blocked = true;
+    double align_lateral_m = 0.03;
+    double align_margin_m = 0.02;
+    // Or, so near the path and along it (within spot_yaw_tolerance), creep
+    // along it at this speed (m/s; 0: never) while its poses over the next
+    // creep_check_m are clear of the footprint.
+    double creep_speed = 0.1;
+    double creep_check_m = 0.3;
     // A turn on the spot starts within this distance of its point (or a few
     // times it, once the point is behind), and each of its headings is
     // reached within spot_yaw_tolerance.
@@ -73,6 +87,8 @@ class PurePursuitController {
   // off, it turns round to drive every move forwards.
   void setPath(std::vector<wheelchair_hw::Pose2D> path, bool with_reverse = false);
   const std::vector<wheelchair_hw::Pose2D>& path() const { return path_; }
+  // Index of the path pose nearest the chair (it never moves back).
+  std::size_t progress() const { return progress_; }
   void clear();
 
   // One control step: the pose in the map frame, the velocity the chair is
@@ -92,6 +108,8 @@ class PurePursuitController {
  private:
   wheelchair_hw::VelocityCommand limitAcceleration(const wheelchair_hw::VelocityCommand& wanted,
                                                    const wheelchair_hw::VelocityCommand& current, double dt) const;
+  // The path's poses from index `from` to `last`, over `distance` (m) at most, are clear.
+  bool pathClear(std::size_t from, std::size_t last, double distance, const Costmap& costmap) const;
   bool arcCollides(const wheelchair_hw::Pose2D& pose, const wheelchair_hw::VelocityCommand& v, double max_distance,
                    const Costmap& costmap) const;
 

@@ -3,13 +3,28 @@
 #include <algorithm>
 #include <cmath>
 #include <stdexcept>
+#include <utility>
 
 namespace wheelchair_nav {
 
 using wheelchair_hw::Point2D;
 using wheelchair_hw::Pose2D;
 
-Explorer::Explorer(Options options) : options_(options), search_(options_.frontiers), blacklist_(options_.blacklist) {
+namespace {
+
+GridPlanner::Options reachOptions() {
+  GridPlanner::Options o;
+  o.algorithm = GridPlanner::Algorithm::kDijkstra;
+  o.cost_weight = 0.0;  // lengths
+  o.lethal_cost = Costmap::kInscribed;
+  o.allow_unknown = false;
+  return o;
+}
+
+}  // namespace
+
+Explorer::Explorer(Options options)
+    : options_(options), search_(options_.frontiers), reach_(reachOptions()), blacklist_(options_.blacklist) {
   const Options& o = options_;
   if (!(o.progress_timeout_s > 0.0)) throw std::invalid_argument("Explorer: progress_timeout_s must be > 0");
   if (!(o.progress_distance_m > 0.0)) throw std::invalid_argument("Explorer: progress_distance_m must be > 0");
@@ -21,8 +36,29 @@ Explorer::Explorer(Options options) : options_(options), search_(options_.fronti
   if (o.blacklist_retries < 0) throw std::invalid_argument("Explorer: blacklist_retries must be >= 0");
 }
 
+std::vector<double> Explorer::reachFrom(const Costmap& costmap, const Pose2D& robot) const {
+  int rx = 0, ry = 0;
+  if (!costmap.worldToCell(robot.x, robot.y, rx, ry)) return {};
+  Point2D start{robot.x, robot.y};
+  if (costmap.cost(rx, ry) >= Costmap::kInscribed) {
+    const int r = static_cast<int>(std::ceil(costmap.circumscribedRadius() / costmap.resolution()));
+    int best = Costmap::kInscribed;
+    for (int dy = -r; dy <= r; ++dy) {
+      for (int dx = -r; dx <= r; ++dx) {
+        if (dx * dx + dy * dy > r * r) continue;
+        const uint8_t c = costmap.cost(rx + dx, ry + dy);
+        if (c < best) {
+          best = c;
+          costmap.cellToWorld(rx + dx, ry + dy, start.x, start.y);
+        }
+      }
+    }
+  }
+  return reach_.costsFrom(costmap, start);
+}
+
 bool Explorer::goalFor(const FrontierSearch::Frontier& f, const Costmap& costmap, const Pose2D& robot,
-                       Pose2D& goal) const {
+                       Pose2D& goal, const std::vector<double>* reach, double* distance) const {
   // Candidates: the frontier cells nearest its centroid, then the one nearest the robot.
   std::vector<Point2D> candidates = f.points;
   std::sort(candidates.begin(), candidates.end(), [&](const Point2D& a, const Point2D& b) {
@@ -51,18 +87,54 @@ bool Explorer::goalFor(const FrontierSearch::Frontier& f, const Costmap& costmap
       const Pose2D p{c.x - ux * back, c.y - uy * back, heading};
       const uint8_t cost = costmap.costAt(p.x, p.y);
       if (cost == Costmap::kUnknown || cost >= Costmap::kInscribed) continue;
-      if (pass == 0) {
-        int cx = 0, cy = 0;
-        if (!costmap.worldToCell(p.x, p.y, cx, cy) || costmap.obstacleDistance(cx, cy) < turn_clearance) continue;
+      int cx = 0, cy = 0;
+      if (!costmap.worldToCell(p.x, p.y, cx, cy)) continue;
+      if (pass == 0 && costmap.obstacleDistance(cx, cy) < turn_clearance) continue;
+      double way = 0.0;
+      if (reach) {
+        way = (*reach)[costmap.index(cx, cy)];
+        if (!std::isfinite(way)) continue;
       }
       if (!costmap.footprintInCollision(p)) {
         goal = p;
+        if (distance) *distance = way;
         return true;
       }
     }
   }
   }
   return false;
+}
+
+double Explorer::goalCost(const FrontierSearch::Frontier& f, double way) const {
+  const FrontierSearch::Options& fo = options_.frontiers;
+  return fo.potential_scale * way - fo.gain_scale * f.size_m;
+}
+
+Explorer::Choice Explorer::bestByGoalPath(const std::vector<FrontierSearch::Frontier>& frontiers,
+                                          const Costmap& costmap, const Pose2D& robot,
+                                          const std::vector<double>& reach) const {
+  // The way to a goal is at least the straight line to its frontier less the
+  // backoff: frontiers in the order of that bound, until it beats the best.
+  const FrontierSearch::Options& fo = options_.frontiers;
+  std::vector<std::pair<double, const FrontierSearch::Frontier*>> order;
+  order.reserve(frontiers.size());
+  for (const FrontierSearch::Frontier& f : frontiers) {
+    const double shortest = std::max(0.0, f.min_distance - options_.max_backoff_m);
+    order.emplace_back(fo.potential_scale * shortest - fo.gain_scale * f.size_m, &f);
+  }
+  std::stable_sort(order.begin(), order.end(),
+                   [](const auto& a, const auto& b) { return a.first < b.first; });
+  Choice best;
+  for (const auto& entry : order) {
+    if (best.frontier && entry.first >= best.cost) break;
+    Pose2D goal;
+    double way = 0.0;
+    if (!goalFor(*entry.second, costmap, robot, goal, &reach, &way)) continue;
+    const double cost = goalCost(*entry.second, way);
+    if (!best.frontier || cost < best.cost) best = {entry.second, goal, cost};
+  }
+  return best;
 }
 
 void Explorer::dropGoal(const std::string& why) {
@@ -138,20 +210,43 @@ Explorer::Decision Explorer::update(const wheelchair_hw::OccupancyGrid& map, con
     }
   }
   d.reason = last_drop_;
-  for (const FrontierSearch::Frontier& f : frontiers) {
-    if (has_goal_ && current_seen && (isCurrent(f) || f.cost > current_cost - options_.switch_margin)) return d;
-    Pose2D goal;
-    if (!goalFor(f, costmap, pose, goal)) continue;
-    const Point2D target = f.centroid;
+  const std::vector<double> reach = options_.reachable_goals ? reachFrom(costmap, pose) : std::vector<double>();
+  const std::vector<double>* reach_ptr = reach.empty() ? nullptr : &reach;
+  auto setGoal = [&](const FrontierSearch::Frontier& f, const Pose2D& goal) {
     has_goal_ = true;
-    target_ = target;
+    target_ = f.centroid;
     goal_ = goal;
     best_distance_ = std::hypot(goal.x - pose.x, goal.y - pose.y);
     last_progress_ = now;
     d.kind = Decision::Kind::kNewGoal;
     d.goal = goal;
-    d.reason = last_drop_;
     return d;
+  };
+  if (reach_ptr && options_.goal_path_distance) {
+    const Choice best = bestByGoalPath(frontiers, costmap, pose, reach);
+    if (best.frontier) {
+      if (has_goal_ && current_seen) {
+        // The current frontier's cost the same way (if it still has a reachable goal).
+        for (const FrontierSearch::Frontier& f : frontiers) {
+          if (!isCurrent(f)) continue;
+          Pose2D goal;
+          double way = 0.0;
+          if (goalFor(f, costmap, pose, goal, reach_ptr, &way)) {
+            const double cost = goalCost(f, way);
+            if (isCurrent(*best.frontier) || best.cost > cost - options_.switch_margin) return d;
+          }
+          break;
+        }
+      }
+      return setGoal(*best.frontier, best.goal);
+    }
+  } else {
+    for (const FrontierSearch::Frontier& f : frontiers) {
+      if (has_goal_ && current_seen && (isCurrent(f) || f.cost > current_cost - options_.switch_margin)) return d;
+      Pose2D goal;
+      if (!goalFor(f, costmap, pose, goal, reach_ptr)) continue;
+      return setGoal(f, goal);
+    }
   }
   if (has_goal_) return d;  // none better reachable: keep going
   if (!all.empty() && !blacklist_.empty() && retries_ < options_.blacklist_retries) {

@@ -5,6 +5,8 @@
 #include <cmath>
 #include <stdexcept>
 
+#include "wheelchair_nav/drivable_path.h"
+
 namespace wheelchair_nav {
 
 using wheelchair_hw::Pose2D;
@@ -25,6 +27,7 @@ Navigator::Navigator(Options options)
   if (!(o.progress_distance_m > 0.0)) throw std::invalid_argument("Navigator: progress_distance_m must be > 0");
   if (!(o.progress_angle > 0.0)) throw std::invalid_argument("Navigator: progress_angle must be > 0");
   if (!(o.replan_min_distance_m >= 0.0)) throw std::invalid_argument("Navigator: replan_min_distance_m must be >= 0");
+  if (!(o.replan_min_gain_s >= 0.0)) throw std::invalid_argument("Navigator: replan_min_gain_s must be >= 0");
   if (o.max_recoveries < 0) throw std::invalid_argument("Navigator: max_recoveries must be >= 0");
   if (!(o.recovery_angle > 0.0)) throw std::invalid_argument("Navigator: recovery_angle must be > 0");
   if (!(o.stale_pose_s > 0.0)) throw std::invalid_argument("Navigator: stale_pose_s must be > 0");
@@ -118,9 +121,23 @@ bool Navigator::plan(const Pose2D& pose, double now, const Costmap& costmap, std
     reason = p.reason;
     return false;
   }
+  if (periodic && keepCurrentPath(pose, p.path, costmap)) return true;
   on_lattice_path_ = p.from_lattice;
   controller_.setPath(std::move(p.path), p.from_lattice);
   return true;
+}
+
+bool Navigator::keepCurrentPath(const Pose2D& pose, const std::vector<Pose2D>& path, const Costmap& costmap) const {
+  const std::vector<Pose2D>& current = controller_.path();
+  if (!options_.keep_current_path || current.empty() || path.empty()) return false;
+  const std::size_t from = controller_.progress();
+  for (std::size_t i = from; i < current.size(); i += 4) {
+    if (costmap.footprintInCollision(current[i])) return false;
+  }
+  if (costmap.footprintInCollision(current.back())) return false;
+  const double v = options_.controller.desired_linear_velocity, w = options_.controller.max_angular_velocity;
+  return DrivablePath::driveTime(path, 0, pose, v, w) + options_.replan_min_gain_s >
+         DrivablePath::driveTime(current, from, pose, v, w);
 }
 
 void Navigator::dropPendingReplan() {
@@ -334,10 +351,10 @@ Navigator::Output Navigator::step(const Pose2D& pose, double pose_stamp, const V
     if (pending_.wait_for(std::chrono::seconds(0)) == std::future_status::ready) {
       Plan p = pending_.get();
       last_plan_timed_out_ = p.timed_out;
-      if (p.ok) {
+      if (p.ok && !keepCurrentPath(pose, p.path, costmap)) {
         on_lattice_path_ = p.from_lattice;
         controller_.setPath(std::move(p.path), p.from_lattice);
-      } else if (!p.timed_out) {
+      } else if (!p.ok && !p.timed_out) {
         return planFailed(pose, now, velocity, dt, costmap, p.reason);
       }
     }

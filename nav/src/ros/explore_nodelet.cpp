@@ -10,7 +10,9 @@
 //             ~potential_scale (0.15 per m: explore_lite's 3 per cell at 0.05 m), ~gain_scale (1), ~min_frontier_size (0.5 m),
 //             ~progress_timeout (30 s: a goal not approached in this long is blacklisted),
 //             ~switch_margin (0: the best frontier always wins), ~blacklist_retries (2: when every
-//             frontier left is blacklisted, clear the blacklist and try again, this many times)
+//             frontier left is blacklisted, clear the blacklist and try again, this many times),
+//             ~reachable_goals (only goals the chair's centre can reach through the costmap),
+//             ~goal_path_distance (a frontier's distance is that way to its goal); both false
 #include <actionlib/client/simple_action_client.h>
 #include <move_base_msgs/MoveBaseAction.h>
 #include <nav_msgs/OccupancyGrid.h>
@@ -76,6 +78,8 @@ void ExploreNodelet::onInit() {
   o.progress_timeout_s = pnh.param("progress_timeout", o.progress_timeout_s);
   o.switch_margin = pnh.param("switch_margin", o.switch_margin);
   o.blacklist_retries = pnh.param("blacklist_retries", o.blacklist_retries);
+  o.reachable_goals = pnh.param("reachable_goals", o.reachable_goals);
+  o.goal_path_distance = pnh.param("goal_path_distance", o.goal_path_distance);
   const double rate = pnh.param("frequency", 10.0);
   global_frame_ = pnh.param<std::string>("global_frame", global_frame_);
   base_frame_ = pnh.param<std::string>("base_frame", base_frame_);

@@ -12,7 +12,9 @@
 // Parameters  ~planner ompl | grid (default ompl), ~global_frame (map), ~base_frame
 //             (base_link), ~controller_frequency (10 Hz), ~scan_topics ([laser/scan]),
 //             ~allow_unknown (false: plan through known free space only; true for
-//             exploration, whose goals lie at the edge of the map), ~stale_pose (0.5 s)
+//             exploration, whose goals lie at the edge of the map), ~stale_pose (0.5 s),
+//             ~keep_current_path (true: a replan's path replaces the current one only
+//             when that is blocked or the new one is 2 s quicker to drive)
 // A pose older than ~stale_pose (tf) stops the chair; so do scans older than
 // ~stale_scans (1.0 s; 0: no check), which no longer show what is in front;
 // no map yet: no motion. The goal stays: the chair goes on when they return.
@@ -126,6 +128,7 @@ void MoveBaseNodelet::onInit() {
   // goal (not traced); `explore` has them on.
   no.planner.drivable = pnh.param("drivable_paths", false);
   no.lattice_fallback = pnh.param("lattice_fallback", false);
+  no.keep_current_path = pnh.param("keep_current_path", no.keep_current_path);
   const bool allow_unknown = pnh.param("allow_unknown", false);
   no.grid.allow_unknown = allow_unknown;
   no.planner.allow_unknown = allow_unknown;
