@@ -13,7 +13,8 @@ namespace wheelchair_nav {
 // Regulated pure pursuit (as nav2's controller does it): steer for a point a
 // lookahead ahead on the path, slow down in curves, near obstacles and near
 // the goal, turn on the spot when the path points away, stop in front of a
-// collision the live costmap shows on the arc ahead. Honours the chair's
+// collision the live costmap shows on the arc ahead (after trying to keep
+// closer to the path, which a door the chair just fits needs). Honours the chair's
 // velocity and acceleration limits. Where the path turns on the spot (poses
 // at one position, as LatticePlanner gives them), the chair drives to that
 // point and turns through their headings there before going on; it backs
@@ -43,7 +44,7 @@ class PurePursuitController {
     double xy_goal_tolerance = 0.2;        // m
     double yaw_goal_tolerance = 0.25;      // rad
     // The arc of the command is checked this far ahead (s) with the footprint,
-    // but not beyond the lookahead point.
+    // but not beyond the lookahead point (nor short of where the chair can stop).
     double collision_horizon_s = 1.5;
     // When that arc collides, aim at nearer points of the path (halving the
     // lookahead down to min_lookahead_m / 4) before stopping as blocked.
