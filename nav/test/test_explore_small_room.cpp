@@ -98,9 +98,22 @@ TEST(ExploreSmallRoom, MoveBaseActionGoalsSucceedOrAbortWithAReason) {
     std::lock_guard<std::mutex> lock(mutex);
     statuses.push_back(m->data);
   });
+  // SLAM's largest error during the drive (its pose against the latest truth,
+  // the map frame at the world's (-6, 0)), for a failure's message.
+  double truth_x = NAN, truth_y = NAN, slam_error_max = 0.0;
+  ros::Subscriber truth_sub = nh.subscribe<nav_msgs::Odometry>("/ground_truth", 100, [&](const nav_msgs::Odometry::ConstPtr& m) {
+    std::lock_guard<std::mutex> lock(mutex);
+    truth_x = m->pose.pose.position.x;
+    truth_y = m->pose.pose.position.y;
+  });
+  ros::Subscriber slam_sub = nh.subscribe<geometry_msgs::PoseStamped>("/slam/pose", 100, [&](const geometry_msgs::PoseStamped::ConstPtr& m) {
+    std::lock_guard<std::mutex> lock(mutex);
+    const double e = std::hypot(m->pose.position.x - 6.0 - truth_x, m->pose.position.y - truth_y);
+    if (std::isfinite(e)) slam_error_max = std::max(slam_error_max, e);
+  });
   auto history = [&] {
     std::lock_guard<std::mutex> lock(mutex);
-    std::string h;
+    std::string h = "\n  largest SLAM error on the way " + std::to_string(slam_error_max) + " m";
     for (const std::string& s : statuses) h += "\n  " + s;
     return h;
   };
@@ -136,8 +149,8 @@ TEST(ExploreSmallRoom, MoveBaseActionGoalsSucceedOrAbortWithAReason) {
                   slam ? slam->pose.position.x : NAN, slam ? slam->pose.position.y : NAN, truth->pose.pose.position.x,
                   truth->pose.pose.position.y, wx + 6.0, wy, hx);
     RecordProperty("poses_at_goal", poses);
-    EXPECT_NEAR(truth->pose.pose.position.x, wx, 0.5);
-    EXPECT_NEAR(truth->pose.pose.position.y, wy, 0.5);
+    EXPECT_NEAR(truth->pose.pose.position.x, wx, 0.5) << poses << history();
+    EXPECT_NEAR(truth->pose.pose.position.y, wy, 0.5) << poses;
   }
 
   goal.target_pose.pose.position.x = 16.05;  // in the east wall (x = 10 in the world)

@@ -3,9 +3,14 @@
 // every algorithm and state space; every returned pose is collision-free.
 #include <gtest/gtest.h>
 
+#include <ompl/base/ScopedState.h>
+#include <ompl/base/spaces/DubinsStateSpace.h>
+
 #include <cmath>
+#include <random>
 #include <stdexcept>
 
+#include "dubins_space.h"
 #include "wheelchair_hw/occupancy_grid.h"
 #include "wheelchair_nav/ompl_planner.h"
 
@@ -38,7 +43,8 @@ void expectValidPath(const Costmap& costmap, const OmplPlanner::Result& r, const
   EXPECT_NEAR(r.path.back().y, goal.y, 1e-6);
   EXPECT_NEAR(wheelchair_hw::normalizeAngle(r.path.back().theta - goal.theta), 0.0, 1e-6);
   for (std::size_t i = 0; i < r.path.size(); ++i) {
-    EXPECT_FALSE(costmap.footprintInCollision(r.path[i])) << "pose " << i << " collides";
+    EXPECT_FALSE(costmap.footprintInCollision(r.path[i]))
+        << "pose " << i << " collides (drivable " << r.drivable << ", from the guide " << r.from_guide << ")";
     if (i > 0) {
       EXPECT_LT(std::hypot(r.path[i].x - r.path[i - 1].x, r.path[i].y - r.path[i - 1].y), 0.1) << "gap at " << i;
     }
@@ -106,6 +112,44 @@ TEST(OmplPlanner, CurvatureLimitedSpaces) {
     o.time_limit_s = 1.0;
     const OmplPlanner::Result r = OmplPlanner(o).plan(costmap, start, goal);
     expectValidPath(costmap, r, start, goal);
+  }
+}
+
+// The planner's own Dubins space against OMPL's (on states clear of the
+// near-equal ones where OMPL's asserts): the same distances and midpoints.
+TEST(OmplPlanner, DubinsSpaceAgreesWithOmplsOnGeneralStates) {
+  namespace ob = ompl::base;
+  const double r = 0.6;
+  auto ours = std::make_shared<DubinsSpace>(r);
+  auto theirs = std::make_shared<ob::DubinsStateSpace>(r);
+  ob::RealVectorBounds bounds(2);
+  bounds.setLow(-5.0);
+  bounds.setHigh(5.0);
+  ours->setBounds(bounds);
+  theirs->setBounds(bounds);
+  ours->setup();
+  theirs->setup();
+  ours->sanityChecks();
+  std::mt19937 rng(3);
+  std::uniform_real_distribution<double> xy(-5.0, 5.0), yaw(-M_PI, M_PI);
+  ob::ScopedState<ob::SE2StateSpace> a(ours), b(ours), mid_ours(ours);
+  ob::ScopedState<ob::SE2StateSpace> a2(theirs), b2(theirs), mid_theirs(theirs);
+  for (int i = 0; i < 5000; ++i) {
+    a->setXY(xy(rng), xy(rng));
+    a->setYaw(yaw(rng));
+    b->setXY(xy(rng), xy(rng));
+    b->setYaw(yaw(rng));
+    if (std::hypot(a->getX() - b->getX(), a->getY() - b->getY()) < 0.1) continue;
+    a2->setXY(a->getX(), a->getY());
+    a2->setYaw(a->getYaw());
+    b2->setXY(b->getX(), b->getY());
+    b2->setYaw(b->getYaw());
+    ASSERT_NEAR(ours->distance(a.get(), b.get()), theirs->distance(a2.get(), b2.get()), 1e-6) << i;
+    ours->interpolate(a.get(), b.get(), 0.5, mid_ours.get());
+    theirs->interpolate(a2.get(), b2.get(), 0.5, mid_theirs.get());
+    ASSERT_NEAR(mid_ours->getX(), mid_theirs->getX(), 1e-6) << i;
+    ASSERT_NEAR(mid_ours->getY(), mid_theirs->getY(), 1e-6) << i;
+    ASSERT_NEAR(wheelchair_hw::normalizeAngle(mid_ours->getYaw() - mid_theirs->getYaw()), 0.0, 1e-6) << i;
   }
 }
 

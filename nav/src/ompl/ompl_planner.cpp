@@ -2,10 +2,10 @@
 
 #include "wheelchair_nav/drivable_path.h"
 #include "wheelchair_nav/grid_planner.h"
+#include "dubins_space.h"
 
 #include <ompl/base/PlannerTerminationCondition.h>
 #include <ompl/base/objectives/PathLengthOptimizationObjective.h>
-#include <ompl/base/spaces/DubinsStateSpace.h>
 #include <ompl/base/spaces/ReedsSheppStateSpace.h>
 #include <ompl/base/spaces/SE2StateSpace.h>
 #include <ompl/geometric/SimpleSetup.h>
@@ -16,6 +16,7 @@
 
 #include <chrono>
 #include <cmath>
+#include <functional>
 #include <memory>
 #include <mutex>
 #include <stdexcept>
@@ -41,16 +42,52 @@ double omplYaw(double yaw) {
 
 bool finite(const Pose2D& p) { return std::isfinite(p.x) && std::isfinite(p.y) && std::isfinite(p.theta); }
 
+// SE(2) whose motions are the chair's (see DrivableMotionValidator): a turn on
+// the spot to face the other state, a straight run, a turn to its heading,
+// parametrised by length with a radian weighted as the rotation weight. A
+// state the simplifier picks part way along a motion then lies on that
+// motion, so the two parts it leaves are checked motions too.
+class DriveSpace : public ob::SE2StateSpace {
+ public:
+  void interpolate(const ob::State* from, const ob::State* to, double t, ob::State* state) const override {
+    const auto* a = from->as<StateType>();
+    const auto* b = to->as<StateType>();
+    const double dx = b->getX() - a->getX(), dy = b->getY() - a->getY(), length = std::hypot(dx, dy);
+    if (length < 1e-9) {
+      ob::SE2StateSpace::interpolate(from, to, t, state);
+      return;
+    }
+    const double along = std::atan2(dy, dx);
+    const double turn1 = wheelchair_hw::normalizeAngle(along - a->getYaw());
+    const double turn2 = wheelchair_hw::normalizeAngle(b->getYaw() - along);
+    const double w = getSubspaceWeight(1);
+    const double l1 = w * std::fabs(turn1), l3 = w * std::fabs(turn2);
+    const double at = t * (l1 + length + l3);
+    auto* out = state->as<StateType>();
+    if (at < l1) {
+      out->setXY(a->getX(), a->getY());
+      out->setYaw(omplYaw(a->getYaw() + turn1 * at / l1));
+    } else if (at <= l1 + length) {
+      const double f = (at - l1) / length;
+      out->setXY(a->getX() + f * dx, a->getY() + f * dy);
+      out->setYaw(omplYaw(along));
+    } else {
+      out->setXY(b->getX(), b->getY());
+      out->setYaw(omplYaw(l3 > 0.0 ? along + turn2 * std::min(1.0, (at - l1 - length) / l3) : b->getYaw()));
+    }
+  }
+};
+
 // SE(2) with a weighted rotation: OMPL's default weighs a radian like a metre.
 std::shared_ptr<ob::SE2StateSpace> makeSpace(const OmplPlanner::Options& o) {
   switch (o.space) {
     case OmplPlanner::Space::kReedsShepp:
       return std::make_shared<ob::ReedsSheppStateSpace>(o.turning_radius);
     case OmplPlanner::Space::kDubins:
-      return std::make_shared<ob::DubinsStateSpace>(o.turning_radius);
+      return std::make_shared<DubinsSpace>(o.turning_radius);
     case OmplPlanner::Space::kSE2:
     default: {
-      auto space = std::make_shared<ob::SE2StateSpace>();
+      auto space = o.drivable ? std::make_shared<DriveSpace>() : std::make_shared<ob::SE2StateSpace>();
       space->setSubspaceWeight(1, o.rotation_weight_m);
       return space;
     }
@@ -79,7 +116,7 @@ class GuidedSampler : public ob::StateSampler {
 
  public:
   // tight_share: of the guided samples, those right on the path (0 on Dubins and
-  // Reeds-Shepp spaces: OMPL 1.5's Dubins code asserts on some near-equal states).
+  // Reeds-Shepp spaces).
   GuidedSampler(const ob::StateSpace* space, const std::vector<Pose2D>& guide, double bias, double sigma,
                 double tight_share)
       : ob::StateSampler(space),
@@ -122,6 +159,61 @@ class GuidedSampler : public ob::StateSampler {
   ob::StateSamplerPtr uniform_;
   std::vector<Pose2D> guide_;
   double bias_, sigma_, tight_share_;
+};
+
+// A motion between two SE(2) states as the chair drives it: a turn on the
+// spot to face the other state, a straight run, a turn to its heading. A path
+// of such motions always converts to a drivable one (DrivablePath); OMPL's
+// default, a straight line with the heading interpolated along it, lets the
+// chair slide sideways through a door it cannot drive through.
+class DrivableMotionValidator : public ob::MotionValidator {
+ public:
+  using Valid = std::function<bool(double x, double y, double yaw)>;
+  // valid: the state validity test, applied every step_m along the run.
+  DrivableMotionValidator(const ob::SpaceInformationPtr& si, const Costmap& costmap, Valid valid, double step_m)
+      : ob::MotionValidator(si), costmap_(costmap), valid_state_(std::move(valid)), step_m_(step_m) {}
+
+  bool checkMotion(const ob::State* s1, const ob::State* s2) const override {
+    if (!si_->isValid(s2)) {
+      ++invalid_;
+      return false;
+    }
+    const auto* a = s1->as<ob::SE2StateSpace::StateType>();
+    const auto* b = s2->as<ob::SE2StateSpace::StateType>();
+    const double dx = b->getX() - a->getX(), dy = b->getY() - a->getY(), length = std::hypot(dx, dy);
+    bool ok = true;
+    if (length < 1e-9) {
+      ok = DrivablePath::turnFree(costmap_, a->getX(), a->getY(), a->getYaw(), b->getYaw());
+    } else {
+      const double along = std::atan2(dy, dx);
+      ok = DrivablePath::turnFree(costmap_, a->getX(), a->getY(), a->getYaw(), along) &&
+           DrivablePath::turnFree(costmap_, b->getX(), b->getY(), along, b->getYaw());
+      const int steps = static_cast<int>(std::ceil(length / step_m_));
+      for (int k = 0; ok && k <= steps; ++k) {
+        const double t = static_cast<double>(k) / steps;
+        ok = valid_state_(a->getX() + t * dx, a->getY() + t * dy, along);
+      }
+    }
+    if (ok) {
+      ++valid_;
+    } else {
+      ++invalid_;
+    }
+    return ok;
+  }
+
+  // Only whole motions are judged: the last valid state is the first.
+  bool checkMotion(const ob::State* s1, const ob::State* s2, std::pair<ob::State*, double>& last_valid) const override {
+    if (checkMotion(s1, s2)) return true;
+    if (last_valid.first) si_->copyState(last_valid.first, s1);
+    last_valid.second = 0.0;
+    return false;
+  }
+
+ private:
+  const Costmap& costmap_;
+  Valid valid_state_;
+  double step_m_;
 };
 
 void quietOmpl() {
@@ -243,9 +335,17 @@ OmplPlanner::Result OmplPlanner::plan(const Costmap& costmap, const Pose2D& star
     const auto* se2 = s->as<ob::SE2StateSpace::StateType>();
     return valid(se2->getX(), se2->getY(), se2->getYaw());
   });
-  // Motions are checked every half cell.
+  // Motions are checked every half cell, and on SE(2) every 3 degrees of turn
+  // (a footprint corner 0.7 m out moves 4 cm); drivable SE(2) paths as the
+  // chair drives them.
   const double extent = space->getMaximumExtent();
-  setup.getSpaceInformation()->setStateValidityCheckingResolution(0.5 * costmap.resolution() / extent);
+  double step = 0.5 * costmap.resolution();
+  if (o.space == Space::kSE2) step = std::min(step, o.rotation_weight_m * 3.0 * M_PI / 180.0);
+  setup.getSpaceInformation()->setStateValidityCheckingResolution(step / extent);
+  if (o.space == Space::kSE2 && o.drivable) {
+    setup.getSpaceInformation()->setMotionValidator(
+        std::make_shared<DrivableMotionValidator>(setup.getSpaceInformation(), costmap, valid, 0.5 * costmap.resolution()));
+  }
 
   ob::ScopedState<ob::SE2StateSpace> s(space), g(space);
   s->setXY(from.x, from.y);
@@ -353,36 +453,51 @@ OmplPlanner::Result OmplPlanner::plan(const Costmap& costmap, const Pose2D& star
                             : std::string("planner failed: ") + status.asString());
   }
   r.first_solution_s = first - t0;
-  if (o.simplify) setup.simplifySolution(std::max(0.0, t0 + o.time_limit_s - now()));
-  og::PathGeometric path = setup.getSolutionPath();
-  if (o.space == Space::kSE2 && o.drivable) {
-    std::vector<Point2D> vertices;
-    if (from.x != start.x || from.y != start.y) vertices.push_back({from.x, from.y});
-    for (std::size_t i = 1; i + 1 < path.getStateCount(); ++i) {
+  // The simplified solution, else (when it cannot be driven or a resampled
+  // pose touches an obstacle: OMPL's smoothing can leave such a path) the
+  // solution as found.
+  std::vector<og::PathGeometric> paths{setup.getSolutionPath()};
+  if (o.simplify) {
+    setup.simplifySolution(std::max(0.0, t0 + o.time_limit_s - now()));
+    paths.insert(paths.begin(), setup.getSolutionPath());
+  }
+  for (og::PathGeometric& path : paths) {
+    r.path.clear();
+    if (o.space == Space::kSE2 && o.drivable) {
+      std::vector<Point2D> vertices;
+      if (from.x != start.x || from.y != start.y) vertices.push_back({from.x, from.y});
+      for (std::size_t i = 1; i + 1 < path.getStateCount(); ++i) {
+        const auto* se2 = path.getState(i)->as<ob::SE2StateSpace::StateType>();
+        vertices.push_back({se2->getX(), se2->getY()});
+      }
+      if (DrivablePath::throughVertices(costmap, start, vertices, goal, o.waypoint_spacing_m, o.spot_turn_rad, r.path)) {
+        r.length_m = DrivablePath::length(r.path);
+        r.ok = true;
+        r.drivable = true;
+        r.time_s = now() - t0;
+        return r;
+      }
+      r.path.clear();
+    }
+    const double length = path.length();
+    const unsigned n = static_cast<unsigned>(std::ceil(length / o.waypoint_spacing_m)) + 1;
+    path.interpolate(std::max(2u, n));
+    r.path.reserve(path.getStateCount() + 1);
+    if (from.x != start.x || from.y != start.y || from.theta != start.theta) r.path.push_back(start);
+    bool clear = true;
+    for (std::size_t i = 0; i < path.getStateCount(); ++i) {
       const auto* se2 = path.getState(i)->as<ob::SE2StateSpace::StateType>();
-      vertices.push_back({se2->getX(), se2->getY()});
+      r.path.push_back({se2->getX(), se2->getY(), wheelchair_hw::normalizeAngle(se2->getYaw())});
+      clear = clear && (i == 0 || !costmap.footprintInCollision(r.path.back()));
     }
-    if (DrivablePath::throughVertices(costmap, start, vertices, goal, o.waypoint_spacing_m, o.spot_turn_rad, r.path)) {
-      r.length_m = DrivablePath::length(r.path);
-      r.ok = true;
-      r.drivable = true;
-      r.time_s = now() - t0;
-      return r;
-    }
+    if (!clear) continue;
+    r.length_m = DrivablePath::length(r.path);
+    r.ok = true;
+    r.time_s = now() - t0;
+    return r;
   }
-  const double length = path.length();
-  const unsigned n = static_cast<unsigned>(std::ceil(length / o.waypoint_spacing_m)) + 1;
-  path.interpolate(std::max(2u, n));
-  r.path.reserve(path.getStateCount() + 1);
-  if (from.x != start.x || from.y != start.y || from.theta != start.theta) r.path.push_back(start);
-  for (std::size_t i = 0; i < path.getStateCount(); ++i) {
-    const auto* se2 = path.getState(i)->as<ob::SE2StateSpace::StateType>();
-    r.path.push_back({se2->getX(), se2->getY(), wheelchair_hw::normalizeAngle(se2->getYaw())});
-  }
-  r.length_m = DrivablePath::length(r.path);
-  r.ok = true;
-  r.time_s = now() - t0;
-  return r;
+  r.path.clear();
+  return fail("the solution touches an obstacle between its checked states");
 }
 
 }  // namespace wheelchair_nav
