@@ -35,6 +35,7 @@ if(CATKIN_ENABLE_TESTING)
   catkin_add_gtest(test_likelihood_field test/test_map_core.cpp test/test_likelihood_field_slam.cpp TIMEOUT 300)
   target_include_directories(test_likelihood_field PRIVATE ${wheelchair_sim_INCLUDE_DIRS})
   target_link_libraries(test_likelihood_field slam_core ${wheelchair_sim_LIBRARIES} gtest_main)
+  target_compile_definitions(test_likelihood_field PRIVATE SLAM_PLUGINS_CONFIG_DIR="${CMAKE_CURRENT_SOURCE_DIR}/config")
 endif()
 # --- end of likelihood_field ---
 
@@ -158,7 +159,7 @@ install(TARGETS slam_nodelets
   ARCHIVE DESTINATION ${CATKIN_PACKAGE_LIB_DESTINATION}
   LIBRARY DESTINATION ${CATKIN_PACKAGE_LIB_DESTINATION})
 install(FILES nodelet_plugins.xml DESTINATION ${CATKIN_PACKAGE_SHARE_DESTINATION})
-install(DIRECTORY launch DESTINATION ${CATKIN_PACKAGE_SHARE_DESTINATION})
+install(DIRECTORY launch config DESTINATION ${CATKIN_PACKAGE_SHARE_DESTINATION})
 
 if(CATKIN_ENABLE_TESTING)
   catkin_add_gtest(test_slam_nodelet_core test/test_scan_merger.cpp test/test_native_map_file.cpp)

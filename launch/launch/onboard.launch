@@ -13,7 +13,7 @@
   <arg name="model" default=""/>
   <arg name="scan_topics" default="[laser_front_right/scan, laser_back_left/scan]"/>
   <arg name="slam" default="likelihood_field"/>
-  <arg name="slam_config" default=""/>
+  <arg name="slam_config" default="$(find slam_plugins)/config/chair.yaml"/>
   <arg name="merge" default="false"/>
   <arg name="planner" default="ompl"/>
   <arg name="explore" default="false"/>

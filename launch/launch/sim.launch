@@ -10,7 +10,7 @@
   <arg name="model" default=""/>               <!-- chair model YAML; empty: the default chair -->
   <arg name="scan_topics" default="[laser/scan]"/>
   <arg name="slam" default="likelihood_field"/>  <!-- any slam_plugins backend -->
-  <arg name="slam_config" default=""/>         <!-- SLAM YAML (SlamConfig keys) -->
+  <arg name="slam_config" default="$(find slam_plugins)/config/chair.yaml"/>  <!-- SLAM YAML (SlamConfig keys) -->
   <arg name="merge" default="false"/>          <!-- true: merge the scans into one before SLAM -->
   <arg name="planner" default="ompl"/>         <!-- ompl | grid -->
   <arg name="explore" default="false"/>

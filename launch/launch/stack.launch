@@ -3,7 +3,7 @@
 <launch>
   <arg name="scan_topics" default="[laser/scan]"/>
   <arg name="slam" default="likelihood_field"/>
-  <arg name="slam_config" default=""/>
+  <arg name="slam_config" default="$(find slam_plugins)/config/chair.yaml"/>
   <arg name="merge" default="false"/>
   <arg name="planner" default="ompl"/>
   <arg name="explore" default="false"/>

@@ -22,6 +22,33 @@
 
 namespace {
 
+// SLAM's largest error while it runs: /slam/pose against the latest ground
+// truth (the map frame is at the world's (-6, 0)).
+class SlamErrorWatch {
+ public:
+  explicit SlamErrorWatch(ros::NodeHandle& nh) {
+    truth_ = nh.subscribe<nav_msgs::Odometry>("/ground_truth", 100, [this](const nav_msgs::Odometry::ConstPtr& m) {
+      std::lock_guard<std::mutex> lock(mutex_);
+      x_ = m->pose.pose.position.x;
+      y_ = m->pose.pose.position.y;
+    });
+    slam_ = nh.subscribe<geometry_msgs::PoseStamped>("/slam/pose", 100, [this](const geometry_msgs::PoseStamped::ConstPtr& m) {
+      std::lock_guard<std::mutex> lock(mutex_);
+      const double e = std::hypot(m->pose.position.x - 6.0 - x_, m->pose.position.y - y_);
+      if (std::isfinite(e)) largest_ = std::max(largest_, e);
+    });
+  }
+  double largest() {
+    std::lock_guard<std::mutex> lock(mutex_);
+    return largest_;
+  }
+
+ private:
+  std::mutex mutex_;
+  double x_ = NAN, y_ = NAN, largest_ = 0.0;
+  ros::Subscriber truth_, slam_;
+};
+
 TEST(ExploreSmallRoom, ExploresUntilNoFrontierIsLeft) {
   ros::NodeHandle nh, pnh("~");
   const std::string status_topic = pnh.param<std::string>("status_topic", "/explore/status");
@@ -39,6 +66,7 @@ TEST(ExploreSmallRoom, ExploresUntilNoFrontierIsLeft) {
     map = *m;
     have_map = true;
   });
+  SlamErrorWatch slam_error(nh);
   ros::Subscriber s3 = nh.subscribe<nav_msgs::Odometry>("/ground_truth", 100, [&](const nav_msgs::Odometry::ConstPtr& m) {
     std::lock_guard<std::mutex> lock(mutex);
     min_x = std::min(min_x, m->pose.pose.position.x);
@@ -59,6 +87,7 @@ TEST(ExploreSmallRoom, ExploresUntilNoFrontierIsLeft) {
   }
   ros::WallDuration(3.0).sleep();  // the last map
   std::lock_guard<std::mutex> lock(mutex);
+  RecordProperty("slam_error_max_m", std::to_string(slam_error.largest()));
   ASSERT_TRUE(done) << "no 'exploration done' on " << status_topic << " (last: "
                     << (statuses.empty() ? "none" : statuses.back()) << ")";
   bool no_frontier = false;
@@ -98,22 +127,10 @@ TEST(ExploreSmallRoom, MoveBaseActionGoalsSucceedOrAbortWithAReason) {
     std::lock_guard<std::mutex> lock(mutex);
     statuses.push_back(m->data);
   });
-  // SLAM's largest error during the drive (its pose against the latest truth,
-  // the map frame at the world's (-6, 0)), for a failure's message.
-  double truth_x = NAN, truth_y = NAN, slam_error_max = 0.0;
-  ros::Subscriber truth_sub = nh.subscribe<nav_msgs::Odometry>("/ground_truth", 100, [&](const nav_msgs::Odometry::ConstPtr& m) {
-    std::lock_guard<std::mutex> lock(mutex);
-    truth_x = m->pose.pose.position.x;
-    truth_y = m->pose.pose.position.y;
-  });
-  ros::Subscriber slam_sub = nh.subscribe<geometry_msgs::PoseStamped>("/slam/pose", 100, [&](const geometry_msgs::PoseStamped::ConstPtr& m) {
-    std::lock_guard<std::mutex> lock(mutex);
-    const double e = std::hypot(m->pose.position.x - 6.0 - truth_x, m->pose.position.y - truth_y);
-    if (std::isfinite(e)) slam_error_max = std::max(slam_error_max, e);
-  });
+  SlamErrorWatch slam_error(nh);  // during the drive, for a failure's message
   auto history = [&] {
+    std::string h = "\n  largest SLAM error on the way " + std::to_string(slam_error.largest()) + " m";
     std::lock_guard<std::mutex> lock(mutex);
-    std::string h = "\n  largest SLAM error on the way " + std::to_string(slam_error_max) + " m";
     for (const std::string& s : statuses) h += "\n  " + s;
     return h;
   };
@@ -137,6 +154,7 @@ TEST(ExploreSmallRoom, MoveBaseActionGoalsSucceedOrAbortWithAReason) {
   RecordProperty("action_goal_sim_s", std::to_string((ros::Time::now() - sent).toSec()));
   EXPECT_EQ(client.getState(), actionlib::SimpleClientGoalState::SUCCEEDED) << client.getState().getText() << history();
   RecordProperty("nav_status_history", history());
+  RecordProperty("slam_error_max_on_the_way_m", std::to_string(slam_error.largest()));
   {
     // The simulator's ground truth is at the goal, within the goal tolerance
     // (0.2 m, judged on the SLAM pose) plus SLAM's error after the drive.

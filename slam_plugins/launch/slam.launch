@@ -8,7 +8,8 @@
 <launch>
   <arg name="plugin" default=""/>               <!-- empty: the config's, else likelihood_field -->
   <arg name="scan_topics" default="[scan]"/>    <!-- YAML list of LaserScan topics -->
-  <arg name="config" default=""/>               <!-- SLAM YAML (SlamConfig keys) loaded into ~ -->
+  <!-- SLAM YAML (SlamConfig keys) loaded into ~; by default the chair's (an odometry prior) -->
+  <arg name="config" default="$(find slam_plugins)/config/chair.yaml"/>
   <arg name="merge" default="false"/>           <!-- true: merge the scan topics into one first -->
   <arg name="map_update_interval" default="5.0"/>
   <arg name="map_file" default="slam_map"/>     <!-- base path for ~save_map -->

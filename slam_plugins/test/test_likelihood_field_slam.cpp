@@ -209,3 +209,19 @@ TEST(LikelihoodFieldSlam, TracksTheFreiburg079CorridorBuiltFromItsRadishLog) {
   std::cout << "freiburg079 corridor: ATE mean " << r.ate_mean << " m, max " << r.ate_max << " m; odometry end error "
             << r.odometry_error << " m; " << r.cost.scans << " scans in " << r.cost.total_s << " s\n";
 }
+
+TEST(LikelihoodFieldSlam, TheChairsLiveConfigurationHoldsTheMatchToTheOdometry) {
+  // config/chair.yaml, slam.launch's default: the odometry prior on; the other
+  // backends read only their own sections of it.
+  const SlamConfig chair = SlamConfig::load(std::string(SLAM_PLUGINS_CONFIG_DIR) + "/chair.yaml");
+  LikelihoodFieldSlam slam;
+  slam.configure(chair);
+  EXPECT_DOUBLE_EQ(slam.backendOptions().odometry_sigma_xy, 0.01);
+  EXPECT_DOUBLE_EQ(LikelihoodFieldSlam::Options().odometry_sigma_xy, 0.0);  // the benchmarks' default: off
+  YAML::Node root = YAML::LoadFile(std::string(SLAM_PLUGINS_CONFIG_DIR) + "/chair.yaml");
+  root["plugin"] = "particle_filter";  // as slam.launch plugin:=particle_filter sets it
+  const SlamConfig other = SlamConfig::parse(root, "chair.yaml");
+  std::unique_ptr<SlamBackend> pf = BackendRegistry::create("particle_filter");
+  ASSERT_TRUE(pf);
+  EXPECT_NO_THROW(pf->configure(other));
+}
