@@ -335,13 +335,9 @@ OmplPlanner::Result OmplPlanner::plan(const Costmap& costmap, const Pose2D& star
     const auto* se2 = s->as<ob::SE2StateSpace::StateType>();
     return valid(se2->getX(), se2->getY(), se2->getYaw());
   });
-  // Motions are checked every half cell, and on SE(2) every 3 degrees of turn
-  // (a footprint corner 0.7 m out moves 4 cm); drivable SE(2) paths as the
-  // chair drives them.
+  // Motions are checked every half cell; drivable SE(2) paths as the chair drives them.
   const double extent = space->getMaximumExtent();
-  double step = 0.5 * costmap.resolution();
-  if (o.space == Space::kSE2) step = std::min(step, o.rotation_weight_m * 3.0 * M_PI / 180.0);
-  setup.getSpaceInformation()->setStateValidityCheckingResolution(step / extent);
+  setup.getSpaceInformation()->setStateValidityCheckingResolution(0.5 * costmap.resolution() / extent);
   if (o.space == Space::kSE2 && o.drivable) {
     setup.getSpaceInformation()->setMotionValidator(
         std::make_shared<DrivableMotionValidator>(setup.getSpaceInformation(), costmap, valid, 0.5 * costmap.resolution()));
