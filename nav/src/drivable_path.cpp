@@ -113,6 +113,14 @@ bool DrivablePath::turnFree(const Costmap& costmap, double x, double y, double f
   return true;
 }
 
+bool DrivablePath::turnsInto(const Costmap& costmap, const Pose2D& pose, int headings) {
+  for (int k = 0; k < headings; ++k) {
+    const double from = 2.0 * M_PI * k / headings;
+    if (clear(costmap, {pose.x, pose.y, from}) && turnFree(costmap, pose.x, pose.y, from, pose.theta)) return true;
+  }
+  return false;
+}
+
 bool DrivablePath::straightFree(const Costmap& costmap, double ax, double ay, double bx, double by, bool reverse,
                                 double margin) {
   const double len = std::hypot(bx - ax, by - ay);

@@ -4,6 +4,7 @@
 #include <chrono>
 #include <cmath>
 #include <cstdint>
+#include <cstdio>
 #include <limits>
 #include <queue>
 #include <sstream>
@@ -50,6 +51,9 @@ double headingOf(int k) { return kDirections.heading[k]; }
 // A start that the costmap shows touching an obstacle may move this far
 // straight ahead or back unchecked, as OmplPlanner's start_escape_m does.
 constexpr double kStartTolerance_m = 0.1;
+// A search that runs out of states having reached less than this area (the
+// chair's centre, m2) was boxed in at its start.
+constexpr double kBoxedInArea_m2 = 2.0;
 
 double now() { return std::chrono::duration<double>(std::chrono::steady_clock::now().time_since_epoch()).count(); }
 
@@ -188,9 +192,29 @@ LatticePlanner::Result LatticePlanner::plan(const Costmap& costmap, const Pose2D
   const double c = o.clearance_m;
   // turn, move, share of the time and of the expansions (all three passes together)
   const double passes[3][3] = {{c, c, 0.4}, {c, 0.0, 0.7}, {0.0, 0.0, 1.0}};
+  // A search can only end where the chair, at the goal's cell in some heading
+  // it fits in, turns to the goal's heading with the pass's margins (as
+  // search() checks it). Without such a heading the search would only use up
+  // its budget (a goal in a tight room, say), so that pass is skipped.
+  double gcx = 0.0, gcy = 0.0;
+  costmap.cellToWorld(gx, gy, gcx, gcy);
+  auto canFinish = [&](double turn_margin, double move_margin) {
+    for (int k = 0; k < kHeadings; ++k) {
+      if (DrivablePath::clear(costmap, {gcx, gcy, headingOf(k)}, move_margin) &&
+          DrivablePath::turnFree(costmap, gcx, gcy, headingOf(k), goal.theta, turn_margin)) {
+        return true;
+      }
+    }
+    return false;
+  };
   int expanded = 0;
   for (const auto& pass : passes) {
     if (c <= 0.0 && pass[2] < 1.0) continue;
+    if (!canFinish(pass[0], pass[1])) {
+      r = fail("no path: at the goal the chair cannot turn to its heading");
+      r.expanded = expanded;
+      continue;
+    }
     const int budget = o.max_expansions > 0
                            ? std::max(1, static_cast<int>(std::lround(pass[2] * o.max_expansions)) - expanded)
                            : 0;
@@ -296,7 +320,10 @@ LatticePlanner::Result LatticePlanner::search(const Costmap& costmap, const Pose
       seed(at, static_cast<int32_t>(costmap.index(cx, cy)), cost, -1 - static_cast<int32_t>(ahead.size()));
     }
   }
-  if (open.empty()) return fail("start is in collision (the chair cannot turn where it stands, nor ahead or back)");
+  if (open.empty()) {
+    r.boxed_in = true;
+    return fail("start is in collision (the chair cannot turn where it stands, nor ahead or back)");
+  }
 
   int32_t reached = -1;
   double gcx = 0, gcy = 0;
@@ -351,7 +378,25 @@ LatticePlanner::Result LatticePlanner::search(const Costmap& costmap, const Pose
       push(down_id, g + down_cost, top.node);
     }
   }
-  if (reached < 0) return fail("no path: no way for the footprint to the goal");
+  if (reached < 0) {
+    // Every state reachable from the start was expanded: when they cover
+    // only a few cells, the trouble is where the chair stands, not the goal.
+    std::vector<int32_t> cells;
+    for (const Node& nd : nodes) {
+      if (nd.closed) cells.push_back(static_cast<int32_t>(nd.state / kHeadings));
+    }
+    std::sort(cells.begin(), cells.end());
+    const double area = static_cast<double>(std::unique(cells.begin(), cells.end()) - cells.begin()) * res * res;
+    char text[160];
+    if (area < kBoxedInArea_m2) {
+      r.boxed_in = true;
+      std::snprintf(text, sizeof text, "no path: the chair is boxed in (it can get to only %.2g m2 from where it stands)",
+                    area);
+    } else {
+      std::snprintf(text, sizeof text, "no path: no way for the footprint to the goal (%.1f m2 searched)", area);
+    }
+    return fail(text);
+  }
 
   // The lattice path as positions, each with the headings the chair takes
   // there in turn, and whether it backs into it.

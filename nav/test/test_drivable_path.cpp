@@ -96,6 +96,29 @@ TEST(DrivablePath, SmallTurnsAreLeftToTheController) {
   EXPECT_THROW(DrivablePath(0.0, 0.2), std::invalid_argument);
 }
 
+// A passage 0.72 m wide at 0.88 rad, between two of 32 evenly spaced headings:
+// the chair fits in it facing along, but in neither neighbouring heading, so
+// it cannot turn into that pose there; in the open it can.
+TEST(DrivablePath, TurnsIntoAPoseOnlyFromAHeadingItFitsIn) {
+  const double along_passage = 0.88;
+  OccupancyGrid g(200, 160, 0.05, 0.0, 0.0, OccupancyGrid::kOccupied);
+  const double ux = std::cos(along_passage), uy = std::sin(along_passage);
+  for (int y = 0; y < g.height(); ++y) {
+    for (int x = 0; x < g.width(); ++x) {
+      const double px = (x + 0.5) * 0.05, py = (y + 0.5) * 0.05;
+      const double along = (px - 2.0) * ux + (py - 0.5) * uy, across = -(px - 2.0) * uy + (py - 0.5) * ux;
+      const bool passage = along >= 0.0 && along <= 3.0 && std::fabs(across) <= 0.36;
+      const bool room = px > 0.1 && px < 9.9 && py > 5.0 && py < 7.9;
+      if (passage || room) g.set(x, y, OccupancyGrid::kFree);
+    }
+  }
+  const Costmap cm(g);
+  const Pose2D in_passage{2.0 + 1.5 * ux, 0.5 + 1.5 * uy, along_passage};
+  ASSERT_FALSE(cm.footprintInCollision(in_passage));
+  EXPECT_FALSE(DrivablePath::turnsInto(cm, in_passage));
+  EXPECT_TRUE(DrivablePath::turnsInto(cm, {5.0, 6.4, along_passage}));
+}
+
 TEST(DrivablePath, DriveTimeCountsTheWayAndEveryTurn) {
   DrivablePath b(0.05, 0.2);
   b.start({0.0, 0.0, 0.0});

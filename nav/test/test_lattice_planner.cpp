@@ -2,7 +2,8 @@
 // turn into from a corridor, made only of moves a differential drive can make
 // (straight along the heading, turns on the spot), clear of walls all along;
 // backing out of a dead end; the same path every time; clear reasons for
-// goals it cannot reach. And the controller driving the simulated chair along
+// goals it cannot reach, and for a start the chair is boxed in at; no budget
+// spent on a search that cannot end. And the controller driving the simulated chair along
 // such paths.
 #include <gtest/gtest.h>
 
@@ -186,6 +187,62 @@ TEST(LatticePlanner, ADoorTooNarrowForTheChairHasNoPath) {
   EXPECT_TRUE(r.path.empty());
 }
 
+// A room 9.8 x 5.8 m with a niche 0.75 m wide in its top wall: the chair (0.65 m)
+// fits in the niche only without the 4 cm clearance. The search with the
+// clearance cannot end there, so it is skipped instead of searching the whole
+// room first: the plan costs about what one without any clearance costs.
+TEST(LatticePlanner, AGoalReachableOnlyWithoutTheClearanceIsFoundWithoutSearchingEverywhereFirst) {
+  OccupancyGrid g(200, 160, kRes, 0.0, 0.0, OccupancyGrid::kOccupied);
+  fill(g, 0.1, 0.1, 9.9, 5.9, OccupancyGrid::kFree);
+  fill(g, 4.655, 5.8, 5.395, 7.85, OccupancyGrid::kFree);  // 15 cells, centred on x = 5.025
+  const Costmap cm(g);
+  const Pose2D start{1.0, 1.0, 0.0}, goal{5.025, 6.925, M_PI / 2};
+  LatticePlanner::Options o;
+  o.max_expansions = 2000000;
+  o.time_limit_s = 60.0;
+  const LatticePlanner::Result r = LatticePlanner(o).plan(cm, start, goal);
+  ASSERT_TRUE(r.ok) << r.reason;
+  expectDrivable(cm, r.path);
+  EXPECT_DOUBLE_EQ(r.path.back().x, goal.x);
+  EXPECT_DOUBLE_EQ(r.path.back().y, goal.y);
+  EXPECT_FALSE(DrivablePath::clear(cm, r.path.back(), o.clearance_m));  // the clearance was given up
+  o.clearance_m = 0.0;
+  const LatticePlanner::Result bare = LatticePlanner(o).plan(cm, start, goal);
+  ASSERT_TRUE(bare.ok) << bare.reason;
+  // Searching the room with the clearance first takes ~500 000 expansions.
+  EXPECT_LT(r.expanded, 2 * bare.expanded + 1000) << "bare search: " << bare.expanded;
+}
+
+// A dead-end passage 0.75 m wide whose only way out is a right-angle corner
+// into another such passage: the grid's disc (0.65 m) rounds it, the chair
+// (1.2 m long) cannot turn there. Starting in the dead end, the plan fails
+// because of where the chair stands, and says so; a goal that is itself cut
+// off is not blamed on the start.
+OccupancyGrid deadEndBehindACorner() {
+  OccupancyGrid g(200, 160, kRes, 0.0, 0.0, OccupancyGrid::kOccupied);
+  fill(g, 1.0, 1.0, 4.0, 1.75, OccupancyGrid::kFree);   // the dead end, along x
+  fill(g, 3.25, 1.0, 4.0, 5.05, OccupancyGrid::kFree);  // the passage up
+  fill(g, 1.0, 5.0, 9.0, 7.9, OccupancyGrid::kFree);    // a room
+  return g;
+}
+
+TEST(LatticePlanner, SaysWhenTheChairIsBoxedInWhereItStands) {
+  const Costmap cm(deadEndBehindACorner());
+  const LatticePlanner::Result r = LatticePlanner().plan(cm, {2.0, 1.375, 0.0}, {6.0, 6.5, 0.0});
+  EXPECT_FALSE(r.ok);
+  EXPECT_TRUE(r.boxed_in);
+  EXPECT_NE(r.reason.find("boxed in"), std::string::npos) << r.reason;
+  // From the room, the dead end is the goal's trouble, not the start's (the
+  // whole room is searched first: a budget instead of the time limit).
+  LatticePlanner::Options o;
+  o.max_expansions = 3000000;
+  o.time_limit_s = 60.0;
+  const LatticePlanner::Result back = LatticePlanner(o).plan(cm, {6.0, 6.5, 0.0}, {2.0, 1.375, 0.0});
+  EXPECT_FALSE(back.ok);
+  EXPECT_FALSE(back.boxed_in);
+  EXPECT_NE(back.reason.find("no way for the footprint"), std::string::npos) << back.reason;
+}
+
 // A passage 0.72 m wide running at 0.88 rad (between the lattice headings
 // 0.79 and 0.98) into a room: the chair in it, facing along it, cannot turn
 // to any lattice heading, so the path first goes straight ahead into the room.
@@ -212,6 +269,7 @@ TEST(LatticePlanner, DrivesStraightOutOfAPassageWhereItCannotTurn) {
   const LatticePlanner::Result stuck = LatticePlanner(no_run_up).plan(cm, start, goal);
   EXPECT_FALSE(stuck.ok);
   EXPECT_NE(stuck.reason.find("cannot turn where it stands"), std::string::npos) << stuck.reason;
+  EXPECT_TRUE(stuck.boxed_in);
   const LatticePlanner::Result r = LatticePlanner().plan(cm, start, goal);
   ASSERT_TRUE(r.ok) << r.reason;
   for (const Pose2D& p : r.path) ASSERT_FALSE(cm.footprintInCollision(p)) << p.x << ", " << p.y << ", " << p.theta;

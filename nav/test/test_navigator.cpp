@@ -1,7 +1,8 @@
 // The Navigator on the simulated chair: reaches a goal through a door with the
 // OMPL planner (and with the grid planner), rejects goals in walls and behind
 // a closed wall with a reason, recovers at most twice and then aborts when a
-// person blocks the only door for good, and stops on a stale pose.
+// person blocks the only door for good, recovers instead of rejecting a goal
+// when the chair is boxed in, and stops on a stale pose.
 #include <gtest/gtest.h>
 
 #include <cmath>
@@ -372,6 +373,61 @@ TEST(Navigator, AbortsAtOnceWhenTheReplanRunsOutOfBudgetIfAskedTo) {
   const Outcome q = navigate(map, costmap2, recovering, start, goal, 300.0, person);
   EXPECT_GE(q.recoveries, 1) << q.reason;
   EXPECT_GT(q.time_s, r.time_s + 20.0);
+}
+
+// A dead end 0.75 m wide, its only way out on the costmap a right-angle
+// corner the chair (1.2 m long) cannot turn; the door at its other end, into
+// the room with the goal, is still closed on the costmap (`door_open`: the
+// world's). The lattice plan fails for where the chair stands, not for the goal.
+OccupancyGrid deadEndWithADoor(bool door_open) {
+  OccupancyGrid g(200, 160, 0.05, 0.0, 0.0, OccupancyGrid::kOccupied);
+  auto fill = [&](double x0, double y0, double x1, double y1, int8_t v) {
+    for (int y = 0; y < g.height(); ++y) {
+      for (int x = 0; x < g.width(); ++x) {
+        const double cx = (x + 0.5) * 0.05, cy = (y + 0.5) * 0.05;
+        if (cx >= x0 && cx <= x1 && cy >= y0 && cy <= y1) g.set(x, y, v);
+      }
+    }
+  };
+  fill(0.1, 0.1, 1.9, 7.9, OccupancyGrid::kFree);   // the room with the goal
+  fill(0.1, 5.0, 9.9, 7.9, OccupancyGrid::kFree);   // and the one the corner leads to
+  fill(1.9, 1.0, 5.0, 1.75, OccupancyGrid::kFree);  // the dead end, along x
+  fill(4.25, 1.0, 5.0, 5.05, OccupancyGrid::kFree);  // the corner and the passage up
+  if (!door_open) fill(1.85, 0.9, 2.0, 1.85, OccupancyGrid::kOccupied);
+  return g;
+}
+
+// Boxed in: the goal is not rejected, the chair recovers, and once the door
+// shows open it drives through to the goal.
+TEST(Navigator, ABoxedInChairRecoversInsteadOfRejectingTheGoal) {
+  const OccupancyGrid world = deadEndWithADoor(true);
+  Navigator::Options o;
+  o.use_lattice_planner = true;
+  Costmap costmap(deadEndWithADoor(false));
+  Navigator nav(o);
+  const Pose2D start{3.2, 1.375, M_PI}, goal{1.0, 3.0, M_PI / 2};
+  std::string reason;
+  ASSERT_TRUE(nav.setGoal(goal, start, 0.0, costmap, reason)) << reason;
+  EXPECT_EQ(nav.state(), Navigator::State::kRecovering);
+  EXPECT_NE(reason.find("boxed in"), std::string::npos) << reason;
+  EXPECT_EQ(nav.recoveries(), 1);
+  nav.cancel();
+  Navigator fresh(o);
+  const Outcome r = navigate(world, costmap, fresh, start, goal, 200.0, [&](double t, Costmap& c) {
+    if (std::fabs(t - 1.0) < 1e-6) c.setMap(world);  // the door shows open
+  });
+  EXPECT_EQ(r.state, Navigator::State::kSucceeded) << r.reason;
+  EXPECT_GE(r.recoveries, 1);
+  EXPECT_EQ(r.collisions, 0);
+  // The door stays closed: two recoveries, then the goal is aborted with the reason.
+  Costmap closed(deadEndWithADoor(false));
+  Navigator stuck(o);
+  const Outcome q = navigate(world, closed, stuck, start, goal, 300.0);
+  EXPECT_EQ(q.state, Navigator::State::kAborted);
+  EXPECT_EQ(q.recoveries, 2);
+  EXPECT_NE(q.reason.find("2 recoveries"), std::string::npos) << q.reason;
+  EXPECT_NE(q.reason.find("boxed in"), std::string::npos) << q.reason;
+  EXPECT_LT(q.time_s, 120.0);  // no endless spinning
 }
 
 // Odometry through ROS comes late and noisy; limiting the acceleration against

@@ -48,6 +48,10 @@ class DrivablePath {
   // turns from is not checked: the chair stands there (a map error, or a
   // conservative cell test, may show it touching a wall it can turn away from).
   static bool turnFree(const Costmap& costmap, double x, double y, double from, double to, double margin = 0.0);
+  // Whether the chair can end at `pose` by turning on the spot there: in
+  // one of `headings` evenly spaced headings the footprint fits in at its
+  // position, it turns to the pose's heading free.
+  static bool turnsInto(const Costmap& costmap, const wheelchair_hw::Pose2D& pose, int headings = 32);
   // Whether driving straight from (ax, ay) to (bx, by) facing along (or
   // backing, facing away: reverse) keeps the footprint clear (checked every
   // quarter metre: a translation along the heading sweeps no more than its

@@ -59,6 +59,10 @@ class LatticePlanner {
     double length_m = 0.0;
     int expanded = 0;  // lattice states taken off the open list
     bool timed_out = false;  // the time or the expansions ran out
+    // The trouble is the start, not the goal: the chair cannot turn where it
+    // stands nor after driving straight, or all it can get to is a pocket of
+    // under 2 m2 (a chair wedged in a doorway on the costmap, say).
+    bool boxed_in = false;
     double time_s = 0.0;
   };
 

@@ -108,12 +108,16 @@ class Navigator {
     std::string reason;
     bool timed_out = false;  // OMPL found nothing in time (no grid fallback either)
     bool from_lattice = false;  // the lattice planner's path
+    bool boxed_in = false;      // failed for where the chair stands, not for the goal (LatticePlanner::Result)
     std::vector<wheelchair_hw::Pose2D> path;
   };
   Plan planGoal(const wheelchair_hw::Pose2D& goal, const wheelchair_hw::Pose2D& pose, const Costmap& costmap,
                 bool periodic = false) const;
   // Plans to `goal`; false with a reason (goal in an obstacle, off the map,
-  // unreachable, ...) and the state stays or becomes kAborted.
+  // unreachable, ...) and the state stays or becomes kAborted. A plan that
+  // failed because the chair is boxed in where it stands starts a recovery
+  // instead (true, state kRecovering, `reason` says why): the goal is not to
+  // blame, and after max_recoveries it is aborted as any other.
   bool setGoal(const wheelchair_hw::Pose2D& goal, const wheelchair_hw::Pose2D& pose, double now,
                const Costmap& costmap, std::string& reason);
   // setGoal() with a plan made beforehand by planGoal().
@@ -155,6 +159,8 @@ class Navigator {
   // Leaves a background replan to finish on its own; its result is not used.
   void dropPendingReplan();
   Output abort(const std::string& why, const wheelchair_hw::VelocityCommand& velocity, double dt);
+  // The recovery's state, counted as one of max_recoveries.
+  void beginRecovery(const wheelchair_hw::Pose2D& pose, double now, const std::string& why);
   Output startRecovery(const wheelchair_hw::Pose2D& pose, double now, const wheelchair_hw::VelocityCommand& velocity,
                        double dt, const Costmap& costmap, const std::string& why);
   // A replan failed: abort when the goal itself is in an obstacle now (or, without

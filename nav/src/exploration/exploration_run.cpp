@@ -199,7 +199,9 @@ ExplorationRun::Result ExplorationRun::run() const {
       if (o.log) {
         char text[160];
         std::snprintf(text, sizeof text, "goal (%.2f, %.2f) from (%.2f, %.2f): %s", d.goal.x, d.goal.y, pose.x, pose.y,
-                      has_goal ? (navigator.onLatticePath() ? "planned (lattice)" : "planned") : why.c_str());
+                      !has_goal || navigator.state() == Navigator::State::kRecovering
+                          ? why.c_str()
+                          : (navigator.onLatticePath() ? "planned (lattice)" : "planned"));
         o.log(t, text);
       }
       // A rejected goal: the explorer sees the abort next step and blacklists

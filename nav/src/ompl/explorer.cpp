@@ -1,4 +1,5 @@
 #include "wheelchair_nav/explorer.h"
+#include "wheelchair_nav/drivable_path.h"
 
 #include <algorithm>
 #include <cmath>
@@ -95,7 +96,8 @@ bool Explorer::goalFor(const FrontierSearch::Frontier& f, const Costmap& costmap
         way = (*reach)[costmap.index(cx, cy)];
         if (!std::isfinite(way)) continue;
       }
-      if (!costmap.footprintInCollision(p)) {
+      // Where it cannot turn freely, the chair must still be able to turn into the goal's heading.
+      if (!costmap.footprintInCollision(p) && (pass == 0 || DrivablePath::turnsInto(costmap, p))) {
         goal = p;
         if (distance) *distance = way;
         return true;

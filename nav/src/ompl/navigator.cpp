@@ -65,6 +65,7 @@ Navigator::Plan Navigator::latticePlan(const Pose2D& goal, const Pose2D& pose, c
   p.reason = r.reason;
   p.timed_out = r.timed_out;
   p.from_lattice = r.ok;
+  p.boxed_in = r.boxed_in;
   p.path = std::move(r.path);
   return p;
 }
@@ -163,6 +164,11 @@ bool Navigator::setGoal(const Pose2D& goal, const Pose2D& pose, double now, cons
   last_plan_timed_out_ = plan.timed_out;
   if (!plan.ok) {
     controller_.clear();
+    if (plan.boxed_in && options_.max_recoveries > 0) {
+      beginRecovery(pose, now, "boxed in, recovering: " + plan.reason);
+      reason = recovery_cause_;
+      return true;
+    }
     state_ = State::kAborted;
     reason_ = "goal rejected: " + plan.reason;
     reason = reason_;
@@ -203,13 +209,8 @@ Navigator::Output Navigator::abort(const std::string& why, const VelocityCommand
   return out;
 }
 
-Navigator::Output Navigator::startRecovery(const Pose2D& pose, double now, const VelocityCommand& velocity, double dt,
-                                           const Costmap& costmap, const std::string& why) {
-  if (recoveries_ >= options_.max_recoveries) {
-    return abort("aborted after " + std::to_string(recoveries_) + " recoveries: " + why, velocity, dt);
-  }
+void Navigator::beginRecovery(const Pose2D& pose, double now, const std::string& why) {
   ++recoveries_;
-  dropPendingReplan();
   state_ = State::kRecovering;
   recovery_cause_ = why;
   recovery_turned_ = 0.0;
@@ -218,6 +219,15 @@ Navigator::Output Navigator::startRecovery(const Pose2D& pose, double now, const
   recovery_phase_start_ = now;
   recovery_backing_ = options_.recovery_backup_m > 0.0;
   recovery_direction_ = 1.0;
+}
+
+Navigator::Output Navigator::startRecovery(const Pose2D& pose, double now, const VelocityCommand& velocity, double dt,
+                                           const Costmap& costmap, const std::string& why) {
+  if (recoveries_ >= options_.max_recoveries) {
+    return abort("aborted after " + std::to_string(recoveries_) + " recoveries: " + why, velocity, dt);
+  }
+  dropPendingReplan();
+  beginRecovery(pose, now, why);
   (void)costmap;
   Output out;
   out.state = state_;

@@ -256,7 +256,7 @@ void MoveBaseNodelet::takePlannedGoal(double now) {
   if (navigator_->setGoal(planning_goal_, planning_pose_, now, plan, reason)) {
     has_goal_ = true;
     publishPlan();
-    publishStatus("following");
+    publishStatus(navigator_->state() == Navigator::State::kRecovering ? "recovering: " + reason : "following");
     return;
   }
   rejectGoal(planning_goal_, reason);
