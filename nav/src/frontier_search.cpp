@@ -142,7 +142,7 @@ std::vector<FrontierSearch::Frontier> FrontierSearch::search(const OccupancyGrid
     f.centroid = {sum_x / f.size, sum_y / f.size};
     if (f.size_m + 1e-9 < options_.min_frontier_size) return;
     const double distance = options_.path_distance ? f.path_distance : f.min_distance;
-    f.cost = options_.potential_scale * distance - options_.gain_scale * f.size_m;
+    f.cost = cost(distance, f.size_m);
     frontiers.push_back(std::move(f));
   };
 

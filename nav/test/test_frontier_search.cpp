@@ -63,6 +63,9 @@ TEST(FrontierSearch, FindsBothOpeningsWithSizesAndOrder) {
   EXPECT_NEAR(right.centroid.y, 32.5 * 0.05, 1e-9);
   EXPECT_NEAR(right.min_distance, 2.3, 1e-9);
   EXPECT_NEAR(right.cost, 3.0 * 2.3 - 1.25, 1e-9);
+  // The formula, as the explorer uses it for other distances.
+  EXPECT_DOUBLE_EQ(FrontierSearch(o).cost(right.min_distance, right.size_m), right.cost);
+  EXPECT_DOUBLE_EQ(FrontierSearch(o).cost(1.0, 0.5), 3.0 * 1.0 - 0.5);
 }
 
 TEST(FrontierSearch, ByDefaultSizeWeighsMoreThanDistance) {

@@ -53,6 +53,10 @@ class FrontierSearch {
   std::vector<Frontier> search(const wheelchair_hw::OccupancyGrid& map, const wheelchair_hw::Pose2D& robot) const;
 
   const Options& options() const { return options_; }
+  // A frontier's cost: potential_scale * distance_m - gain_scale * size_m.
+  double cost(double distance_m, double size_m) const {
+    return options_.potential_scale * distance_m - options_.gain_scale * size_m;
+  }
 
  private:
   Options options_;

@@ -109,8 +109,7 @@ bool Explorer::goalFor(const FrontierSearch::Frontier& f, const Costmap& costmap
 }
 
 double Explorer::goalCost(const FrontierSearch::Frontier& f, double way) const {
-  const FrontierSearch::Options& fo = options_.frontiers;
-  return fo.potential_scale * way - fo.gain_scale * f.size_m;
+  return search_.cost(way, f.size_m);
 }
 
 Explorer::Choice Explorer::bestByGoalPath(const std::vector<FrontierSearch::Frontier>& frontiers,
@@ -118,12 +117,11 @@ Explorer::Choice Explorer::bestByGoalPath(const std::vector<FrontierSearch::Fron
                                           const std::vector<double>& reach) const {
   // The way to a goal is at least the straight line to its frontier less the
   // backoff: frontiers in the order of that bound, until it beats the best.
-  const FrontierSearch::Options& fo = options_.frontiers;
   std::vector<std::pair<double, const FrontierSearch::Frontier*>> order;
   order.reserve(frontiers.size());
   for (const FrontierSearch::Frontier& f : frontiers) {
     const double shortest = std::max(0.0, f.min_distance - options_.max_backoff_m);
-    order.emplace_back(fo.potential_scale * shortest - fo.gain_scale * f.size_m, &f);
+    order.emplace_back(search_.cost(shortest, f.size_m), &f);
   }
   std::stable_sort(order.begin(), order.end(),
                    [](const auto& a, const auto& b) { return a.first < b.first; });
