@@ -105,7 +105,13 @@ LatticePlanner::LatticePlanner(Options options) : options_(options) {
 struct LatticePlanner::Prepared {
   double factor[256];  // step factor per cost value; negative where the chair's centre may not be
   int32_t s_cell = 0, g_cell = 0;
+  double gcx = 0.0, gcy = 0.0;  // the goal cell's centre
   std::vector<float> to_goal;  // the heuristic
+  // A search ends in the goal's cell, facing heading k, when the chair can
+  // turn from there to the goal's heading.
+  bool endsIn(const Costmap& costmap, int k, double goal_theta, double turn_margin) const {
+    return DrivablePath::turnFree(costmap, gcx, gcy, headingOf(k), goal_theta, turn_margin);
+  }
   double cellFactor(const std::vector<uint8_t>& costs, int32_t i) const {
     return i == s_cell ? std::max(1.0, factor[costs[i]]) : factor[costs[i]];
   }
@@ -134,6 +140,7 @@ LatticePlanner::Result LatticePlanner::plan(const Costmap& costmap, const Pose2D
   Prepared p;
   p.s_cell = static_cast<int32_t>(costmap.index(sx, sy));
   p.g_cell = static_cast<int32_t>(costmap.index(gx, gy));
+  costmap.cellToWorld(gx, gy, p.gcx, p.gcy);
   for (int c = 0; c < 256; ++c) {
     if (c == Costmap::kUnknown) {
       p.factor[c] = o.allow_unknown ? 1.0 + o.cost_weight * o.unknown_cost / 252.0 : -1.0;
@@ -192,16 +199,14 @@ LatticePlanner::Result LatticePlanner::plan(const Costmap& costmap, const Pose2D
   const double c = o.clearance_m;
   // turn, move, share of the time and of the expansions (all three passes together)
   const double passes[3][3] = {{c, c, 0.4}, {c, 0.0, 0.7}, {0.0, 0.0, 1.0}};
-  // A search can only end where the chair, at the goal's cell in some heading
-  // it fits in, turns to the goal's heading with the pass's margins (as
-  // search() checks it). Without such a heading the search would only use up
-  // its budget (a goal in a tight room, say), so that pass is skipped.
-  double gcx = 0.0, gcy = 0.0;
-  costmap.cellToWorld(gx, gy, gcx, gcy);
+  // A search can only end in a heading the chair fits in at the goal's cell
+  // and ends in (Prepared::endsIn) with the pass's margins. Without one the
+  // search would only use up its budget (a goal in a tight room, say), so
+  // that pass is skipped.
   auto canFinish = [&](double turn_margin, double move_margin) {
     for (int k = 0; k < kHeadings; ++k) {
-      if (DrivablePath::clear(costmap, {gcx, gcy, headingOf(k)}, move_margin) &&
-          DrivablePath::turnFree(costmap, gcx, gcy, headingOf(k), goal.theta, turn_margin)) {
+      if (DrivablePath::clear(costmap, {p.gcx, p.gcy, headingOf(k)}, move_margin) &&
+          p.endsIn(costmap, k, goal.theta, turn_margin)) {
         return true;
       }
     }
@@ -326,8 +331,6 @@ LatticePlanner::Result LatticePlanner::search(const Costmap& costmap, const Pose
   }
 
   int32_t reached = -1;
-  double gcx = 0, gcy = 0;
-  centre(g_cell, gcx, gcy);
   while (!open.empty()) {
     const Open top = open.top();
     open.pop();
@@ -346,7 +349,7 @@ LatticePlanner::Result LatticePlanner::search(const Costmap& costmap, const Pose
     const int32_t cell = static_cast<int32_t>(state / kHeadings);
     const int k = static_cast<int>(state % kHeadings);
     const double g = nodes[top.node].g;
-    if (cell == g_cell && DrivablePath::turnFree(costmap, gcx, gcy, headingOf(k), goal.theta, turn_margin)) {
+    if (cell == g_cell && p.endsIn(costmap, k, goal.theta, turn_margin)) {
       reached = top.node;
       break;
     }
