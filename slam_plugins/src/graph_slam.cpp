@@ -77,7 +77,6 @@ GraphSlam::Options GraphSlam::readOptions(const SlamConfig& config) {
   o.optimize_every = r.integer("optimize_every", o.optimize_every);
   o.optimizer_iterations = r.integer("optimizer_iterations", o.optimizer_iterations);
   o.final_iterations = r.integer("final_iterations", o.final_iterations);
-  o.map_export = r.text("map_export", o.map_export);
 
   if (o.submap_scans < 1 || o.submap_scans > 100000) r.fail("submap_scans", "must be in [1, 100000]");
   const double res = config.options.resolution;
@@ -127,28 +126,15 @@ GraphSlam::Options GraphSlam::readOptions(const SlamConfig& config) {
   if (o.optimize_every < 0) r.fail("optimize_every", "must be >= 0 (0: only before the trajectory is read)");
   if (o.optimizer_iterations < 1 || o.optimizer_iterations > 1000) r.fail("optimizer_iterations", "must be in [1, 1000]");
   if (o.final_iterations < 1 || o.final_iterations > 10000) r.fail("final_iterations", "must be in [1, 10000]");
-  if (o.map_export != "trinary" && o.map_export != "probability") r.fail("map_export", "must be trinary or probability");
   return o;
 }
 
 void GraphSlam::configureBackend(const SlamConfig& config) {
   g_options_ = readOptions(config);
   const Options& o = g_options_;
-  map_options_ = LikelihoodFieldMap::Options();
-  map_options_.occupancy.resolution = options().resolution;
-  map_options_.occupancy.hit = o.hit;
-  map_options_.occupancy.miss = o.miss;
-  map_options_.occupancy.min_log_odds = o.min_log_odds;
-  map_options_.occupancy.max_log_odds = o.max_log_odds;
-  map_options_.occupancy.occupied_threshold = o.occupied_threshold;
-  map_options_.occupancy.max_free_range = o.max_free_range;
-  map_options_.max_distance = o.max_distance;
+  map_options_ = mapOptionsOf(o, options().resolution);
 
-  ScanMatcher::Options s;
-  RobustLoss::parse(o.loss, s.loss.kind);
-  s.loss.scale = o.loss_scale;
-  s.max_iterations = o.max_iterations;
-  s.inlier_distance = o.inlier_distance;
+  ScanMatcher::Options s = matcherOptionsOf(o);
   matcher_ = ScanMatcher(s);
 
   CorrelativeScanMatcher::Options cs;

@@ -34,7 +34,6 @@ LikelihoodFieldSlam::Options LikelihoodFieldSlam::readOptions(const SlamConfig& 
   o.odometry_sigma_xy_per_m = r.number("odometry_sigma_xy_per_m", o.odometry_sigma_xy_per_m);
   o.odometry_sigma_theta = r.number("odometry_sigma_theta", o.odometry_sigma_theta);
   o.odometry_sigma_theta_per_rad = r.number("odometry_sigma_theta_per_rad", o.odometry_sigma_theta_per_rad);
-  o.map_export = r.text("map_export", o.map_export);
 
   checkMapMatcherOptions(r, o, config.options.resolution);
   if (!(o.free_threshold <= o.occupied_threshold && o.free_threshold > o.min_log_odds)) {
@@ -59,29 +58,16 @@ LikelihoodFieldSlam::Options LikelihoodFieldSlam::readOptions(const SlamConfig& 
   if (!(o.odometry_sigma_xy_per_m >= 0.0)) r.fail("odometry_sigma_xy_per_m", "must be >= 0");
   if (!(o.odometry_sigma_theta >= 0.0)) r.fail("odometry_sigma_theta", "must be >= 0 (0: no prior)");
   if (!(o.odometry_sigma_theta_per_rad >= 0.0)) r.fail("odometry_sigma_theta_per_rad", "must be >= 0");
-  if (o.map_export != "trinary" && o.map_export != "probability") r.fail("map_export", "must be trinary or probability");
   return o;
 }
 
 void LikelihoodFieldSlam::configureBackend(const SlamConfig& config) {
   lf_options_ = readOptions(config);
   const Options& o = lf_options_;
-  LikelihoodFieldMap::Options m;
-  m.occupancy.resolution = options().resolution;
-  m.occupancy.hit = o.hit;
-  m.occupancy.miss = o.miss;
-  m.occupancy.min_log_odds = o.min_log_odds;
-  m.occupancy.max_log_odds = o.max_log_odds;
-  m.occupancy.occupied_threshold = o.occupied_threshold;
+  LikelihoodFieldMap::Options m = mapOptionsOf(o, options().resolution);
   m.occupancy.free_threshold = o.free_threshold;
-  m.occupancy.max_free_range = o.max_free_range;
-  m.max_distance = o.max_distance;
   map_ = LikelihoodFieldMap(m);
-  ScanMatcher::Options s;
-  RobustLoss::parse(o.loss, s.loss.kind);
-  s.loss.scale = o.loss_scale;
-  s.max_iterations = o.max_iterations;
-  s.inlier_distance = o.inlier_distance;
+  ScanMatcher::Options s = matcherOptionsOf(o);
   s.translation_tolerance = o.translation_tolerance;
   s.rotation_tolerance = o.rotation_tolerance;
   s.rotation_search = o.rotation_search;
@@ -202,8 +188,7 @@ Pose2D LikelihoodFieldSlam::track(const PointCloud& cloud, const Pose2D& predict
 }
 
 OccupancyGrid LikelihoodFieldSlam::map() const {
-  return map_.toOccupancyGrid(lf_options_.map_export == "probability" ? OccupancyMap::Export::kProbability
-                                                                      : OccupancyMap::Export::kTrinary);
+  return map_.toOccupancyGrid(mapExportOf(lf_options_.map_export));
 }
 
 uint64_t LikelihoodFieldSlam::memoryBytes() const {

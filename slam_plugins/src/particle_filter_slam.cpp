@@ -46,7 +46,6 @@ ParticleFilterSlam::Options ParticleFilterSlam::readOptions(const SlamConfig& co
   o.track_scans = r.boolean("track_scans", o.track_scans);
   o.tracked_margin = r.number("tracked_margin", o.tracked_margin);
   o.refine_ratio = r.number("refine_ratio", o.refine_ratio);
-  o.map_export = r.text("map_export", o.map_export);
 
   checkMapMatcherOptions(r, o, config.options.resolution);
   if (!(o.prior_sigma_xy >= 0.0)) r.fail("prior_sigma_xy", "must be >= 0 (0: no prior)");
@@ -63,27 +62,14 @@ ParticleFilterSlam::Options ParticleFilterSlam::readOptions(const SlamConfig& co
   if (!(o.resample_threshold >= 0.0 && o.resample_threshold <= 1.0)) r.fail("resample_threshold", "must be in [0, 1]");
   if (!(o.tracked_margin >= 0.0 && o.tracked_margin < 1.0)) r.fail("tracked_margin", "must be in [0, 1)");
   if (!(o.refine_ratio >= 1.0)) r.fail("refine_ratio", "must be >= 1");
-  if (o.map_export != "trinary" && o.map_export != "probability") r.fail("map_export", "must be trinary or probability");
   return o;
 }
 
 void ParticleFilterSlam::configureBackend(const SlamConfig& config) {
   pf_options_ = readOptions(config);
   const Options& o = pf_options_;
-  map_options_ = LikelihoodFieldMap::Options();
-  map_options_.occupancy.resolution = options().resolution;
-  map_options_.occupancy.hit = o.hit;
-  map_options_.occupancy.miss = o.miss;
-  map_options_.occupancy.min_log_odds = o.min_log_odds;
-  map_options_.occupancy.max_log_odds = o.max_log_odds;
-  map_options_.occupancy.occupied_threshold = o.occupied_threshold;
-  map_options_.occupancy.max_free_range = o.max_free_range;
-  map_options_.max_distance = o.max_distance;
-  ScanMatcher::Options s;
-  RobustLoss::parse(o.loss, s.loss.kind);
-  s.loss.scale = o.loss_scale;
-  s.max_iterations = o.max_iterations;
-  s.inlier_distance = o.inlier_distance;
+  map_options_ = mapOptionsOf(o, options().resolution);
+  ScanMatcher::Options s = matcherOptionsOf(o);
   s.start_margin = o.tracked_margin;
   s.refine_ratio = o.refine_ratio;
   matcher_ = ScanMatcher(s);
@@ -409,9 +395,7 @@ std::vector<Pose2D> ParticleFilterSlam::revisedKeyframes() const {
 
 OccupancyGrid ParticleFilterSlam::map() const {
   if (particles_.empty()) return OccupancyGrid(0, 0, options().resolution, 0.0, 0.0);
-  return particles_[best_].map.toOccupancyGrid(pf_options_.map_export == "probability"
-                                                    ? OccupancyMap::Export::kProbability
-                                                    : OccupancyMap::Export::kTrinary);
+  return particles_[best_].map.toOccupancyGrid(mapExportOf(pf_options_.map_export));
 }
 
 uint64_t ParticleFilterSlam::memoryBytes() const {

@@ -1,6 +1,11 @@
 #pragma once
 
+#include <string>
+
+#include "slam_plugins/likelihood_field_map.h"
+#include "slam_plugins/occupancy_map.h"
 #include "slam_plugins/robust_loss.h"
+#include "slam_plugins/scan_matcher.h"
 #include "wheelchair_hw/config_reader.h"
 
 namespace slam_plugins {
@@ -26,6 +31,7 @@ void readMapMatcherOptions(const wheelchair_hw::ConfigReader& r, Options& o) {
   o.min_inlier_fraction = r.number("min_inlier_fraction", o.min_inlier_fraction);
   o.max_correction = r.number("max_correction", o.max_correction);
   o.max_rotation_correction = r.number("max_rotation_correction", o.max_rotation_correction);
+  o.map_export = r.text("map_export", o.map_export);
 }
 
 // Fails (ConfigError naming the key) on a bad value of a shared key;
@@ -53,6 +59,38 @@ void checkMapMatcherOptions(const wheelchair_hw::ConfigReader& r, const Options&
   if (!(o.min_inlier_fraction >= 0.0 && o.min_inlier_fraction <= 1.0)) r.fail("min_inlier_fraction", "must be in [0, 1]");
   if (!(o.max_correction > 0.0)) r.fail("max_correction", "must be > 0");
   if (!(o.max_rotation_correction > 0.0)) r.fail("max_rotation_correction", "must be > 0");
+  if (o.map_export != "trinary" && o.map_export != "probability") r.fail("map_export", "must be trinary or probability");
+}
+
+// The map's options from the shared keys (cells of `resolution` m).
+template <class Options>
+LikelihoodFieldMap::Options mapOptionsOf(const Options& o, double resolution) {
+  LikelihoodFieldMap::Options m;
+  m.occupancy.resolution = resolution;
+  m.occupancy.hit = o.hit;
+  m.occupancy.miss = o.miss;
+  m.occupancy.min_log_odds = o.min_log_odds;
+  m.occupancy.max_log_odds = o.max_log_odds;
+  m.occupancy.occupied_threshold = o.occupied_threshold;
+  m.occupancy.max_free_range = o.max_free_range;
+  m.max_distance = o.max_distance;
+  return m;
+}
+
+// The scan matcher's options from the shared keys; the rest keep their defaults.
+template <class Options>
+ScanMatcher::Options matcherOptionsOf(const Options& o) {
+  ScanMatcher::Options s;
+  RobustLoss::parse(o.loss, s.loss.kind);
+  s.loss.scale = o.loss_scale;
+  s.max_iterations = o.max_iterations;
+  s.inlier_distance = o.inlier_distance;
+  return s;
+}
+
+// How map() exports the grid (map_export, checked).
+inline OccupancyMap::Export mapExportOf(const std::string& map_export) {
+  return map_export == "probability" ? OccupancyMap::Export::kProbability : OccupancyMap::Export::kTrinary;
 }
 
 }  // namespace slam_plugins
