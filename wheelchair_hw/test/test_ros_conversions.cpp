@@ -62,6 +62,13 @@ TEST(RosConversions, MountTransformHangsFromBaseLink) {
   EXPECT_DOUBLE_EQ(t.transform.translation.y, -0.1);
   EXPECT_DOUBLE_EQ(t.transform.translation.z, 0.3);
   EXPECT_NEAR(quaternionToYaw(t.transform.rotation), 0.5, 1e-12);
+  // And back.
+  const SensorMount back = mountFromTransformMsg(t.transform, "front");
+  EXPECT_EQ(back.name, "front");
+  EXPECT_DOUBLE_EQ(back.x, 0.745);
+  EXPECT_DOUBLE_EQ(back.y, -0.1);
+  EXPECT_DOUBLE_EQ(back.z, 0.3);
+  EXPECT_NEAR(back.yaw, 0.5, 1e-12);
 }
 
 TEST(RosConversions, WheelTransformsMatchTheUrdf) {

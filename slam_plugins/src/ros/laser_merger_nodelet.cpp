@@ -159,13 +159,7 @@ bool LaserMergerNodelet::mountOf(const std::string& frame, wheelchair_hw::Sensor
                           frame.c_str(), e.what());
     return false;
   }
-  mount = wheelchair_hw::SensorMount();
-  mount.name = frame;
-  const Pose2D p = wheelchair_hw::fromTransformMsg(t.transform);
-  mount.x = p.x;
-  mount.y = p.y;
-  mount.yaw = p.theta;
-  mount.z = t.transform.translation.z;
+  mount = wheelchair_hw::mountFromTransformMsg(t.transform, frame);
   mounts_[frame] = mount;
   return true;
 }

@@ -259,13 +259,7 @@ bool SlamNodelet::mountOf(const std::string& frame, wheelchair_hw::SensorMount& 
     NODELET_WARN_THROTTLE(5.0, "Slam: no mount for frame '%s' yet (%s); scans dropped", frame.c_str(), e.what());
     return false;
   }
-  mount = wheelchair_hw::SensorMount();
-  mount.name = sensorName(frame);
-  const Pose2D p = wheelchair_hw::fromTransformMsg(t.transform);
-  mount.x = p.x;
-  mount.y = p.y;
-  mount.yaw = p.theta;
-  mount.z = t.transform.translation.z;
+  mount = wheelchair_hw::mountFromTransformMsg(t.transform, sensorName(frame));
   mount.noise_std = 0.0;
   mounts_[frame] = mount;
   NODELET_INFO("Slam: sensor '%s' (frame %s) at (%.3f, %.3f, yaw %.3f) in %s", mount.name.c_str(), frame.c_str(),

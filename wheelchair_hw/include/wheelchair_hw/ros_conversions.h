@@ -55,6 +55,9 @@ geometry_msgs::TransformStamped toTransformStamped(const Pose2D& pose, const ros
 // The fixed transform base_link -> mount.frameId(), including the mount height.
 geometry_msgs::TransformStamped mountTransform(const SensorMount& mount, const ros::Time& stamp,
                                                const std::string& base_frame = baseFrameId());
+// The other way: a mount named `name` at a base frame -> LiDAR frame transform
+// (x, y, yaw and z; the other fields keep SensorMount's defaults).
+SensorMount mountFromTransformMsg(const geometry_msgs::Transform& transform, const std::string& name);
 
 // The fixed transforms base_link -> the two wheel links of the URDF (UrdfWriter), at rest
 // (no joint states: rviz's robot model needs every link in tf).

@@ -54,6 +54,17 @@ Pose2D fromTransformMsg(const geometry_msgs::Transform& transform) {
   return {transform.translation.x, transform.translation.y, normalizeAngle(quaternionToYaw(transform.rotation))};
 }
 
+SensorMount mountFromTransformMsg(const geometry_msgs::Transform& transform, const std::string& name) {
+  const Pose2D p = fromTransformMsg(transform);
+  SensorMount mount;
+  mount.name = name;
+  mount.x = p.x;
+  mount.y = p.y;
+  mount.yaw = p.theta;
+  mount.z = transform.translation.z;
+  return mount;
+}
+
 geometry_msgs::TransformStamped toTransformStamped(const Pose2D& pose, const ros::Time& stamp,
                                                    const std::string& parent_frame,
                                                    const std::string& child_frame) {
