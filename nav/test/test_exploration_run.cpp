@@ -5,6 +5,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <vector>
 
 #include "wheelchair_nav/exploration_run.h"
 #include "wheelchair_nav/reachable_area.h"
@@ -30,6 +31,31 @@ TEST(ExplorationRun, ExploresTheSmallRoomToCompletion) {
   RecordProperty("coverage", std::to_string(r.coverage));
   RecordProperty("sim_s", std::to_string(r.sim_s));
   RecordProperty("wall_s", std::to_string(r.wall_s));
+}
+
+TEST(ExplorationRun, StuckSecondsCountsLongSpellsInOnePlace) {
+  std::vector<wheelchair_hw::StampedPose> path;
+  double t = 0.0;
+  auto drive = [&](double x0, double x1, double seconds) {  // at 10 Hz
+    for (int k = 0; k < static_cast<int>(seconds * 10.0); ++k, t += 0.1) {
+      path.push_back({t, {x0 + (x1 - x0) * k / (seconds * 10.0), 0.0, 0.0}});
+    }
+  };
+  drive(0.0, 10.0, 25.0);   // 0.4 m/s
+  drive(10.0, 10.3, 90.0);  // dithering on 0.3 m for 90 s
+  drive(10.3, 20.0, 25.0);
+  drive(20.0, 20.2, 40.0);  // a stop shorter than a minute
+  drive(20.2, 30.0, 25.0);
+  // The 90 s, and the seconds on the way in and out within 0.5 m of them (1.25 s each at 0.4 m/s).
+  const double stuck = ExplorationRun::stuckSeconds(path);
+  EXPECT_GE(stuck, 90.0);
+  EXPECT_LE(stuck, 92.6);
+  // Spells of 30 s count the 40 s stop too.
+  const double stuck_30 = ExplorationRun::stuckSeconds(path, 0.5, 30.0);
+  EXPECT_GE(stuck_30, 130.0);
+  EXPECT_LE(stuck_30, 135.2);
+  EXPECT_EQ(ExplorationRun::stuckSeconds(path, 0.1), 0.0);  // 0.3 m is more than that
+  EXPECT_EQ(ExplorationRun::stuckSeconds({}), 0.0);
 }
 
 TEST(ExplorationRun, CoverageCountsTheMappedShareOfTheReachableArea) {

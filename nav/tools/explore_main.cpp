@@ -1,7 +1,8 @@
 // explore: frontier exploration of a simulated world in lockstep (simulator,
 // SLAM backend, costmap, explorer, navigator in one process). Prints the
 // coverage as it goes and one JSON line at the end (coverage, SLAM errors
-// against the ground truth, CPU and memory). Exit 2 on bad input.
+// against the ground truth, CPU and memory; stuck_s, the time in spells of a
+// minute or more the chair spent within 0.5 m of one place). Exit 2 on bad input.
 //
 //   explore [--world NAME] [--slam BACKEND] [--slam-config YAML] [--time-limit S]
 //           [--seed N] [--planner grid|ompl|lattice] [--plan-time S] [--replan-time S] [--guide-fallback on|off]
@@ -258,7 +259,7 @@ int main(int argc, char** argv) {
   j.add("coverage_of_connected", r.coverage_of_connected, "%.4f").add("connected_free_m2", r.connected_free_m2, "%.1f");
   j.add("time_to_95_s", r.time_to_95_s, "%.1f").add("sim_s", r.sim_s, "%.1f");
   j.add("wall_s", r.wall_s, "%.2f").add("goals", r.goals).add("goals_reached", r.goals_reached);
-  j.add("goals_aborted", r.goals_aborted).add("collisions", r.collisions);
+  j.add("goals_aborted", r.goals_aborted).add("collisions", r.collisions).add("stuck_s", r.stuck_s, "%.1f");
   j.add("trans_mean", s.rpe.trans.mean, "%.6g").add("trans_std", s.rpe.trans.std, "%.6g");
   j.add("rot_mean_deg", s.rpe.rot.mean, "%.6g").add("rot_std_deg", s.rpe.rot.std, "%.6g");
   j.add("global_x_mean", s.global.x.mean, "%.6g").add("global_x_std", s.global.x.std, "%.6g");

@@ -61,6 +61,7 @@ class ExplorationRun {
     double time_to_95_s = -1.0;      // first sample >= 95%; -1: never
     std::vector<CoverageSample> coverage_curve;
     int goals = 0, goals_reached = 0, goals_aborted = 0, collisions = 0;
+    double stuck_s = 0.0;  // stuckSeconds() of the true path
     // The reachable free area (ReachableArea: where the chair's footprint can go
     // from the start), and all free cells 8-connected to the start, for comparison.
     std::size_t reachable_cells = 0;
@@ -86,6 +87,10 @@ class ExplorationRun {
                                             const std::vector<uint8_t>& reachable,
                                             const wheelchair_hw::OccupancyGrid& map,
                                             const wheelchair_hw::Pose2D& map_in_world);
+  // Time in spells of at least min_s during which the chair stayed within
+  // radius_m of where the spell began (s): a chair stuck at a door, say.
+  static double stuckSeconds(const std::vector<wheelchair_hw::StampedPose>& path, double radius_m = 0.5,
+                             double min_s = 60.0);
   // Share of the `reachable` cells that `map` (whose frame sits at `map_in_world`) shows as known free.
   static double coverage(const wheelchair_hw::OccupancyGrid& world, const std::vector<uint8_t>& reachable,
                          std::size_t reachable_count, const wheelchair_hw::OccupancyGrid& map,

@@ -4,6 +4,7 @@
 #include <chrono>
 #include <cmath>
 #include <cstdio>
+#include <limits>
 #include <memory>
 
 #include "slam_plugins/backend_registry.h"
@@ -17,6 +18,7 @@ namespace wheelchair_nav {
 using wheelchair_hw::OccupancyGrid;
 using wheelchair_hw::Pose2D;
 using wheelchair_hw::Scan;
+using wheelchair_hw::StampedPose;
 
 namespace {
 double wallNow() {
@@ -235,8 +237,28 @@ ExplorationRun::Result ExplorationRun::run() const {
   r.map = map;
   r.sim_s = sim.time();
   r.collisions = sim.collisions();
+  r.stuck_s = stuckSeconds(r.truth);
   r.wall_s = wallNow() - wall0;
   return r;
+}
+
+double ExplorationRun::stuckSeconds(const std::vector<StampedPose>& path, double radius_m, double min_s) {
+  // The union of the windows [t, t + min_s] whose poses all lie within radius_m of the first.
+  double total = 0.0, covered_until = -std::numeric_limits<double>::infinity();
+  for (std::size_t i = 0; i < path.size(); ++i) {
+    const StampedPose& from = path[i];
+    const double end = from.stamp + min_s;
+    std::size_t k = i + 1;
+    while (k < path.size() && path[k].stamp <= end &&
+           std::hypot(path[k].pose.x - from.pose.x, path[k].pose.y - from.pose.y) <= radius_m) {
+      ++k;
+    }
+    const bool whole_window = k == path.size() ? path.back().stamp >= end : path[k].stamp > end;
+    if (!whole_window) continue;
+    total += end - std::max(from.stamp, covered_until);
+    covered_until = end;
+  }
+  return total;
 }
 
 }  // namespace wheelchair_nav
