@@ -162,7 +162,7 @@ class Navigator {
   // The recovery's state, counted as one of max_recoveries.
   void beginRecovery(const wheelchair_hw::Pose2D& pose, double now, const std::string& why);
   Output startRecovery(const wheelchair_hw::Pose2D& pose, double now, const wheelchair_hw::VelocityCommand& velocity,
-                       double dt, const Costmap& costmap, const std::string& why);
+                       double dt, const std::string& why);
   // A replan failed: abort when the goal itself is in an obstacle now (or, without
   // recover_when_out_of_time, when the planner ran out of time), else recover.
   Output planFailed(const wheelchair_hw::Pose2D& pose, double now, const wheelchair_hw::VelocityCommand& velocity,

@@ -222,13 +222,12 @@ void Navigator::beginRecovery(const Pose2D& pose, double now, const std::string&
 }
 
 Navigator::Output Navigator::startRecovery(const Pose2D& pose, double now, const VelocityCommand& velocity, double dt,
-                                           const Costmap& costmap, const std::string& why) {
+                                           const std::string& why) {
   if (recoveries_ >= options_.max_recoveries) {
     return abort("aborted after " + std::to_string(recoveries_) + " recoveries: " + why, velocity, dt);
   }
   dropPendingReplan();
   beginRecovery(pose, now, why);
-  (void)costmap;
   Output out;
   out.state = state_;
   out.reason = why;
@@ -241,7 +240,7 @@ Navigator::Output Navigator::planFailed(const Pose2D& pose, double now, const Ve
   // A goal that the growing map now shows in an obstacle: no recovery brings the chair there.
   if (costmap.footprintInCollision(goal_)) return abort("the goal is in an obstacle now: " + why, velocity, dt);
   if (last_plan_timed_out_ && !options_.recover_when_out_of_time) return abort("too hard to plan: " + why, velocity, dt);
-  return startRecovery(pose, now, velocity, dt, costmap, why);
+  return startRecovery(pose, now, velocity, dt, why);
 }
 
 bool Navigator::madeProgress(const Pose2D& pose) {
@@ -350,7 +349,7 @@ Navigator::Output Navigator::step(const Pose2D& pose, double pose_stamp, const V
   }
 
   if (now - progress_time_ > options_.progress_timeout_s) {
-    return startRecovery(pose, now, velocity, dt, costmap,
+    return startRecovery(pose, now, velocity, dt,
                          "no progress for " + std::to_string(static_cast<int>(options_.progress_timeout_s)) + " s");
   }
   // A periodic replan that runs out of time keeps the current path (the
@@ -403,7 +402,7 @@ Navigator::Output Navigator::step(const Pose2D& pose, double pose_stamp, const V
       out.reason = c.reason;
       break;
     case PurePursuitController::Status::kNoPath:
-      return startRecovery(pose, now, velocity, dt, costmap, "the controller has no path");
+      return startRecovery(pose, now, velocity, dt, "the controller has no path");
     default:
       blocked_since_ = -1.0;
       break;
