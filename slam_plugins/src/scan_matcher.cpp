@@ -5,6 +5,9 @@
 #include <algorithm>
 #include <cmath>
 #include <limits>
+#ifdef __SSE2__
+#include <emmintrin.h>
+#endif
 
 namespace slam_plugins {
 
@@ -71,69 +74,145 @@ void sumPoints(const DistanceField& field, const std::vector<Point2D>& points, c
   out = t;
 }
 
-// The same sums for the Cauchy loss, the hot loop of every matcher: the
-// weight with one division, Σ log(1 + r²/k²) as the log of a product (one
-// log per many points), and pairs of independent sums in one SSE2 register.
-// Every lane does the scalar Cauchy formula's operations (w = k²/(k² + r²)
-// through DistanceField::interpolate's arithmetic) in the scalar order, so
-// the sums equal that formula's to the last bit (test_map_core checks it).
+typedef double V2 __attribute__((vector_size(16)));
+typedef DistanceField::Corners F4;
+
+// Helpers of the packed loop below, in SSE2 where GCC's generic vector code
+// would take the floats apart one by one.
+// The first or the last two floats of f, as doubles.
+inline V2 lowPair(F4 f) {
+#ifdef __SSE2__
+  return reinterpret_cast<V2>(_mm_cvtps_pd(reinterpret_cast<__m128>(f)));
+#else
+  return V2{f[0], f[1]};
+#endif
+}
+inline V2 highPair(F4 f) {
+#ifdef __SSE2__
+  const __m128 m = reinterpret_cast<__m128>(f);
+  return reinterpret_cast<V2>(_mm_cvtps_pd(_mm_movehl_ps(m, m)));
+#else
+  return V2{f[2], f[3]};
+#endif
+}
+// Of corners (d00, d10, d01, d11): (d10 - d00, d01 - d00, d11 - d01, d11 - d10).
+inline F4 cornerDifferences(F4 c) {
+#ifdef __SSE2__
+  const __m128 m = reinterpret_cast<__m128>(c);
+  return reinterpret_cast<F4>(
+      _mm_sub_ps(_mm_shuffle_ps(m, m, _MM_SHUFFLE(3, 3, 2, 1)), _mm_shuffle_ps(m, m, _MM_SHUFFLE(1, 2, 0, 0))));
+#else
+  return F4{c[1], c[2], c[3], c[3]} - F4{c[0], c[0], c[2], c[1]};
+#endif
+}
+// (a0, b0, a1, b1) and (a2, b2, a3, b3).
+inline F4 interleaveLow(F4 a, F4 b) {
+#ifdef __SSE2__
+  return reinterpret_cast<F4>(_mm_unpacklo_ps(reinterpret_cast<__m128>(a), reinterpret_cast<__m128>(b)));
+#else
+  return F4{a[0], b[0], a[1], b[1]};
+#endif
+}
+inline F4 interleaveHigh(F4 a, F4 b) {
+#ifdef __SSE2__
+  return reinterpret_cast<F4>(_mm_unpackhi_ps(reinterpret_cast<__m128>(a), reinterpret_cast<__m128>(b)));
+#else
+  return F4{a[2], b[2], a[3], b[3]};
+#endif
+}
+
+// The same sums for the Cauchy loss, the hot loop of every matcher: two
+// points at a time, one in each lane of an SSE2 register (one division for
+// both weights), Σ log(1 + r²/k²) as the log of a product (one log per many
+// points). Every lane does the scalar Cauchy formula's operations (w = k²/(k²
+// + r²) through DistanceField::interpolate's arithmetic), and each sum adds
+// the first point's term and then the second's, so the sums equal that
+// formula's to the last bit (test_map_core checks it).
 void sumPointsCauchy(const DistanceField& field, const std::vector<Point2D>& points, const Pose2D& pose,
                      double scale, double inlier, PointSums& out) {
-  typedef double V2 __attribute__((vector_size(16)));
+  typedef long long L2 __attribute__((vector_size(16)));
   typedef int I2 __attribute__((vector_size(8)));
   const double c = std::cos(pose.theta), s = std::sin(pose.theta);
   const double k2 = scale * scale, inv_k2 = 1.0 / k2;
   const double inv = field.inverseResolution();
   const double max_distance = field.maxDistance();  // what interpolate() returns off the map
-  const V2 rot_x = {c, s}, rot_y = {-s, c}, origin = {pose.x, pose.y};
-  const V2 vinv = {inv, inv}, half = {0.5, 0.5}, one = {1.0, 1.0};
-  V2 h00_h01 = {0, 0}, h02_h12 = {0, 0}, h11_h22 = {0, 0}, g0_g1 = {0, 0}, g2_wsq = {0, 0};
-  double inliers = 0, wsum = 0, product = 1.0, log_sum = 0.0;
+  const V2 vc = {c, c}, vs = {s, s}, ox = {pose.x, pose.x}, oy = {pose.y, pose.y};
+  const V2 vinv = {inv, inv}, half = {0.5, 0.5}, one = {1.0, 1.0}, vk2 = {k2, k2}, vinv_k2 = {inv_k2, inv_k2};
+  const V2 vinlier = {inlier, inlier};
+  V2 h00_h01 = {0, 0}, h02_h12 = {0, 0}, h11_h22 = {0, 0}, g0_g1 = {0, 0}, g2_wsq = {0, 0}, inliers = {0, 0};
+  double wsum = 0, product = 1.0, log_sum = 0.0;
   DistanceField::TileCursor cursor;
-  for (const Point2D& p : points) {
-    const V2 px = {p.x, p.x}, py = {p.y, p.y};
-    const V2 rxy = rot_x * px + rot_y * py;  // (c x - s y, s x + c y)
-    const V2 uv = (origin + rxy) * vinv - half;
+  const std::size_t n = points.size();
+  for (std::size_t k = 0; k < n; k += 2) {
+    // An odd last point fills both lanes; only its first lane is summed.
+    const bool pair = k + 1 < n;
+    const Point2D& p0 = points[k];
+    const Point2D& p1 = points[pair ? k + 1 : k];
+    const V2 px = {p0.x, p1.x}, py = {p0.y, p1.y};
+    const V2 rx = vc * px - vs * py, ry = vs * px + vc * py;
+    const V2 u = (ox + rx) * vinv - half, v = (oy + ry) * vinv - half;
     // floor() as interpolate() does it.
-    I2 ij = __builtin_convertvector(uv, I2);
-    ij += __builtin_convertvector(uv < __builtin_convertvector(ij, V2), I2);
-    const V2 a = uv - __builtin_convertvector(ij, V2);  // (ax, ay)
-    float d00, d10, d01, d11;
-    double r;
-    V2 g;
-    if (field.corners(ij[0], ij[1], d00, d10, d01, d11, cursor)) {
-      const V2 b = one - a;  // (bx, by)
-      const V2 b_swapped = {b[1], b[0]}, a_swapped = {a[1], a[0]};
-      const V2 diff1 = {static_cast<double>(d10 - d00), static_cast<double>(d01 - d00)};
-      const V2 diff2 = {static_cast<double>(d11 - d01), static_cast<double>(d11 - d10)};
-      g = (b_swapped * diff1 + a_swapped * diff2) * vinv;
-      const V2 bx = {b[0], b[0]}, ax = {a[0], a[0]};
-      const V2 low = {static_cast<double>(d00), static_cast<double>(d01)};
-      const V2 high = {static_cast<double>(d10), static_cast<double>(d11)};
-      const V2 m = bx * low + ax * high;
-      r = b[1] * m[0] + a[1] * m[1];
-    } else {
-      g = V2{0.0, 0.0};
-      r = max_distance;
+    I2 iu = __builtin_convertvector(u, I2), iv = __builtin_convertvector(v, I2);
+    iu += __builtin_convertvector(u < __builtin_convertvector(iu, V2), I2);
+    iv += __builtin_convertvector(v < __builtin_convertvector(iv, V2), I2);
+    const V2 ax = u - __builtin_convertvector(iu, V2), ay = v - __builtin_convertvector(iv, V2);
+    // Each point's corners (d00, d10, d01, d11) and their differences
+    // (d10 - d00, d01 - d00, d11 - d01, d11 - d10) in float, as interpolate()
+    // takes them, then each quantity of the two points in one register.
+    F4 ca, cb;
+    const bool on0 = field.corners(iu[0], iv[0], ca, cursor);
+    if (!on0) ca = F4{0.0f, 0.0f, 0.0f, 0.0f};
+    const bool on1 = field.corners(iu[1], iv[1], cb, cursor);
+    if (!on1) cb = F4{0.0f, 0.0f, 0.0f, 0.0f};
+    const F4 ea = cornerDifferences(ca), eb = cornerDifferences(cb);
+    const F4 c_lo = interleaveLow(ca, cb), c_hi = interleaveHigh(ca, cb);
+    const F4 e_lo = interleaveLow(ea, eb), e_hi = interleaveHigh(ea, eb);
+    const V2 d00 = lowPair(c_lo), d10 = highPair(c_lo), d01 = lowPair(c_hi), d11 = highPair(c_hi);
+    const V2 e10_00 = lowPair(e_lo), e01_00 = highPair(e_lo), e11_01 = lowPair(e_hi), e11_10 = highPair(e_hi);
+    const V2 bx = one - ax, by = one - ay;
+    V2 gx = (by * e10_00 + ay * e11_01) * vinv;
+    V2 gy = (bx * e01_00 + ax * e11_10) * vinv;
+    V2 r = by * (bx * d00 + ax * d10) + ay * (bx * d01 + ax * d11);
+    if (__builtin_expect(!(on0 && on1), 0)) {
+      // Off the map: the distance is max_distance and the gradient zero.
+      if (!on0) r[0] = max_distance, gx[0] = 0.0, gy[0] = 0.0;
+      if (!on1) r[1] = max_distance, gx[1] = 0.0, gy[1] = 0.0;
     }
-    const double gx = g[0], gy = g[1];
-    const double jt = gy * rxy[0] - gx * rxy[1];  // d r / d θ
-    const double q = k2 + r * r;
-    const double w = k2 / q;
-    product *= q * inv_k2;
+    const V2 jt = gy * rx - gx * ry;  // d r / d θ
+    const V2 q = vk2 + r * r;
+    const V2 w = vk2 / q;
+    const V2 f = q * vinv_k2;
+    const V2 wgx = w * gx, wgy = w * gy, wjt = w * jt, wr = w * r;
+    const V2 t00 = wgx * gx, t01 = wgx * gy, t02 = wgx * jt, t11 = wgy * gy, t12 = wgy * jt, t22 = wjt * jt;
+    const V2 tg0 = wgx * r, tg1 = wgy * r, tg2 = wjt * r, tsq = wr * r;
+    const V2 counted = (V2)((L2)one & (L2)(r < vinlier));
+    product *= f[0];
     if (product > 1e200) {
       log_sum += std::log(product);
       product = 1.0;
     }
-    inliers += r < inlier ? 1.0 : 0.0;
-    const V2 wg = V2{w, w} * g;  // (wgx, wgy)
-    const double wjt = w * jt;
-    h00_h01 += V2{wg[0], wg[0]} * g;
-    h02_h12 += wg * V2{jt, jt};
-    h11_h22 += V2{wg[1], wjt} * V2{gy, jt};
-    g0_g1 += wg * V2{r, r};
-    g2_wsq += V2{wjt, w * r} * V2{r, r};
-    wsum += w;
+    h00_h01 += V2{t00[0], t01[0]};
+    h02_h12 += V2{t02[0], t12[0]};
+    h11_h22 += V2{t11[0], t22[0]};
+    g0_g1 += V2{tg0[0], tg1[0]};
+    g2_wsq += V2{tg2[0], tsq[0]};
+    wsum += w[0];
+    if (!pair) {
+      inliers[0] += counted[0];
+      break;
+    }
+    inliers += counted;
+    product *= f[1];
+    if (product > 1e200) {
+      log_sum += std::log(product);
+      product = 1.0;
+    }
+    h00_h01 += V2{t00[1], t01[1]};
+    h02_h12 += V2{t02[1], t12[1]};
+    h11_h22 += V2{t11[1], t22[1]};
+    g0_g1 += V2{tg0[1], tg1[1]};
+    g2_wsq += V2{tg2[1], tsq[1]};
+    wsum += w[1];
   }
   out.h00 = h00_h01[0];
   out.h01 = h00_h01[1];
@@ -146,7 +225,7 @@ void sumPointsCauchy(const DistanceField& field, const std::vector<Point2D>& poi
   out.g2 = g2_wsq[0];
   out.wsq = g2_wsq[1];
   out.cost = k2 * (log_sum + std::log(product));
-  out.inliers = inliers;
+  out.inliers = inliers[0] + inliers[1];  // counts: exact in any order
   out.wsum = wsum;
 }
 }  // namespace

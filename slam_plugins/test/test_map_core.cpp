@@ -396,47 +396,62 @@ TEST(ScanMatcher, RecoversAKnownOffset) {
 }
 
 TEST(ScanMatcher, CauchySumsAreTheScalarFormulaToTheLastBit) {
-  // The packed Cauchy loop must give what the plain per-point formula gives
-  // through DistanceField::interpolate, bit for bit (matching stays
-  // deterministic across the two code paths), including points off the map
-  // (an absent tile) and on tile borders.
+  // The packed Cauchy loop (two points at a time) must give what the plain
+  // per-point formula gives through DistanceField::interpolate, bit for bit
+  // (matching stays deterministic across the two code paths), including
+  // points off the map (an absent tile) and on tile borders, in either lane,
+  // and an odd last point.
   const SyntheticRoom room;
-  std::vector<Point2D> points = room.scan({0.3, -0.2, 0.1});
-  points.push_back({30.0, -40.0});  // no tile there
-  points.push_back({1.575, 0.8});   // x on a tile border (cell 31 of tile 0)
+  const std::vector<Point2D> scan = room.scan({0.3, -0.2, 0.1});
+  const Point2D off_map{30.0, -40.0};  // no tile there
+  const Point2D border{1.575, 0.8};    // x on a tile border (cell 31 of tile 0)
+  std::vector<std::vector<Point2D>> sets;
+  sets.push_back(scan);
+  sets.back().push_back(off_map);
+  sets.back().push_back(border);
+  sets.push_back(sets.back());
+  sets.back().pop_back();  // odd: the off-map point last and alone
+  sets.push_back({off_map});
+  sets.back().insert(sets.back().end(), scan.begin(), scan.end());
+  sets.back().push_back(off_map);
+  sets.back().push_back(off_map);  // both lanes off the map
+  ASSERT_EQ(sets[0].size() % 2, 0u);
+  ASSERT_EQ(sets[1].size() % 2, 1u);
   const Pose2D pose(0.31, -0.18, 0.11);
   ScanMatcher::Options o;
   o.loss.kind = RobustLoss::Kind::kCauchy;
   o.loss.scale = 0.05;
-  const ScanMatcher::Result r = ScanMatcher(o).evaluate(room.field, points, pose);
-
-  const double c = std::cos(pose.theta), s = std::sin(pose.theta), k2 = 0.05 * 0.05;
-  double h00 = 0, h01 = 0, h02 = 0, h11 = 0, h12 = 0, h22 = 0, product = 1.0, inliers = 0;
-  for (const Point2D& p : points) {
-    const double rx = c * p.x - s * p.y, ry = s * p.x + c * p.y;
-    double gx, gy;
-    const double d = room.field.interpolate(pose.x + rx, pose.y + ry, &gx, &gy);
-    const double jt = gy * rx - gx * ry;
-    const double q = k2 + d * d, w = k2 / q;
-    product *= q * (1.0 / k2);
-    inliers += d < o.inlier_distance ? 1.0 : 0.0;
-    const double wgx = w * gx, wgy = w * gy, wjt = w * jt;
-    h00 += wgx * gx;
-    h01 += wgx * gy;
-    h02 += wgx * jt;
-    h11 += wgy * gy;
-    h12 += wgy * jt;
-    h22 += wjt * jt;
+  for (const std::vector<Point2D>& points : sets) {
+    const ScanMatcher::Result r = ScanMatcher(o).evaluate(room.field, points, pose);
+    const double c = std::cos(pose.theta), s = std::sin(pose.theta), k2 = 0.05 * 0.05;
+    double h00 = 0, h01 = 0, h02 = 0, h11 = 0, h12 = 0, h22 = 0, product = 1.0, inliers = 0;
+    for (const Point2D& p : points) {
+      const double rx = c * p.x - s * p.y, ry = s * p.x + c * p.y;
+      double gx, gy;
+      const double d = room.field.interpolate(pose.x + rx, pose.y + ry, &gx, &gy);
+      const double jt = gy * rx - gx * ry;
+      const double q = k2 + d * d, w = k2 / q;
+      product *= q * (1.0 / k2);
+      inliers += d < o.inlier_distance ? 1.0 : 0.0;
+      const double wgx = w * gx, wgy = w * gy, wjt = w * jt;
+      h00 += wgx * gx;
+      h01 += wgx * gy;
+      h02 += wgx * jt;
+      h11 += wgy * gy;
+      h12 += wgy * jt;
+      h22 += wjt * jt;
+    }
+    SCOPED_TRACE(points.size());
+    EXPECT_EQ(r.information(0, 0), h00);
+    EXPECT_EQ(r.information(0, 1), h01);
+    EXPECT_EQ(r.information(0, 2), h02);
+    EXPECT_EQ(r.information(1, 1), h11);
+    EXPECT_EQ(r.information(1, 2), h12);
+    EXPECT_EQ(r.information(2, 2), h22);
+    EXPECT_EQ(r.cost, k2 * std::log(product));
+    EXPECT_EQ(r.inlier_fraction, inliers / static_cast<double>(points.size()));
+    EXPECT_GT(h00, 0.0);
   }
-  EXPECT_EQ(r.information(0, 0), h00);
-  EXPECT_EQ(r.information(0, 1), h01);
-  EXPECT_EQ(r.information(0, 2), h02);
-  EXPECT_EQ(r.information(1, 1), h11);
-  EXPECT_EQ(r.information(1, 2), h12);
-  EXPECT_EQ(r.information(2, 2), h22);
-  EXPECT_EQ(r.cost, k2 * std::log(product));
-  EXPECT_EQ(r.inlier_fraction, inliers / static_cast<double>(points.size()));
-  EXPECT_GT(h00, 0.0);
 }
 
 TEST(ScanMatcher, RobustLossIgnoresOutliers) {

@@ -1,8 +1,12 @@
 #pragma once
 
+#include <climits>
 #include <cmath>
 #include <cstdint>
 #include <vector>
+#ifdef __SSE__
+#include <xmmintrin.h>
+#endif
 
 #include "slam_plugins/cell_index.h"
 #include "slam_plugins/occupancy_map.h"
@@ -59,41 +63,47 @@ class DistanceField {
   // The last tile corners() looked up (points of a scan mostly fall in the
   // same tile as the one before); valid until the field changes.
   struct TileCursor {
-    int tx = 0, ty = 0;
-    bool valid = false;
+    int tx = INT_MIN, ty = INT_MIN;
     const float* cells = nullptr;
   };
-  // The distances of cells (i, j), (i + 1, j), (i, j + 1) and (i + 1, j + 1);
-  // false, with nothing written, when all four lie in one absent tile (they
-  // read max_distance).
-  bool corners(int i, int j, float& d00, float& d10, float& d01, float& d11, TileCursor& cursor) const {
+  // Four floats as one vector: the distances of cells (i, j), (i + 1, j),
+  // (i, j + 1) and (i + 1, j + 1), in that order.
+  typedef float Corners __attribute__((vector_size(16)));
+  // Those four distances; false, with nothing written, when all four lie in
+  // one absent tile (they read max_distance).
+  bool corners(int i, int j, Corners& d, TileCursor& cursor) const {
     constexpr int kMask = TileGrid<float>::kTileMask;
     if ((i & kMask) != kMask && (j & kMask) != kMask) {
       // All four in one tile: one lookup.
       const int tx = TileGrid<float>::tileOf(i), ty = TileGrid<float>::tileOf(j);
-      if (!cursor.valid || tx != cursor.tx || ty != cursor.ty) {
+      if (tx != cursor.tx || ty != cursor.ty) {
         cursor.cells = distance_.tileData(tx, ty);
         cursor.tx = tx;
         cursor.ty = ty;
-        cursor.valid = true;
       }
       if (!cursor.cells) return false;
       const float* p = cursor.cells + TileGrid<float>::indexInTile(i, j);
-      d00 = p[0];
-      d10 = p[1];
-      d01 = p[TileGrid<float>::kTileSize];
-      d11 = p[TileGrid<float>::kTileSize + 1];
+#ifdef __SSE__
+      // Two 8-byte loads (GCC makes four of the generic form).
+      const __m128 low = _mm_loadl_pi(_mm_setzero_ps(), reinterpret_cast<const __m64*>(p));
+      d = reinterpret_cast<Corners>(_mm_loadh_pi(low, reinterpret_cast<const __m64*>(p + TileGrid<float>::kTileSize)));
+#else
+      d = Corners{p[0], p[1], p[TileGrid<float>::kTileSize], p[TileGrid<float>::kTileSize + 1]};
+#endif
     } else {
-      d00 = distance_.get(i, j);
-      d10 = distance_.get(i + 1, j);
-      d01 = distance_.get(i, j + 1);
-      d11 = distance_.get(i + 1, j + 1);
+      d = Corners{distance_.get(i, j), distance_.get(i + 1, j), distance_.get(i, j + 1), distance_.get(i + 1, j + 1)};
     }
     return true;
   }
   bool corners(int i, int j, float& d00, float& d10, float& d01, float& d11) const {
     TileCursor cursor;
-    return corners(i, j, d00, d10, d01, d11, cursor);
+    Corners d;
+    if (!corners(i, j, d, cursor)) return false;
+    d00 = d[0];
+    d10 = d[1];
+    d01 = d[2];
+    d11 = d[3];
+    return true;
   }
   double inverseResolution() const { return inv_resolution_; }
 
