@@ -95,3 +95,44 @@ TEST(RayCaster, AgreesWithFineMarchingOnRandomClutter) {
   }
   EXPECT_GT(compared, 200);
 }
+
+TEST(RayCaster, FanGivesEachSingleRayBitForBit) {
+  // castFan() starts rays four at a time; each range must be the one the ray
+  // gets alone: from free cells, from inside an obstacle, from outside the
+  // grid, stopped by the range while jumping, in fans of any size.
+  std::mt19937 rng(7);
+  const int w = 220, h = 160;
+  std::vector<uint8_t> cells(w * h, 0);
+  for (int k = 0; k < 25; ++k) {  // sparse boxes: long jumps between them
+    const int bx = rng() % w, by = rng() % h, bw = 1 + rng() % 8, bh = 1 + rng() % 8;
+    for (int y = by; y < std::min(h, by + bh); ++y)
+      for (int x = bx; x < std::min(w, bx + bw); ++x) cells[y * w + x] = 1;
+  }
+  const ObstacleGrid g(w, h, 0.05, -1.0, -2.0, cells);
+  const RayCaster caster(g);
+  std::uniform_real_distribution<double> ux(-2.0, 11.0), uy(-3.0, 6.0), ua(-M_PI, M_PI);
+  int from_obstacle = 0, from_outside = 0, finite = 0, infinite = 0;
+  for (int k = 0; k < 300; ++k) {
+    const double x = ux(rng), y = uy(rng);
+    const int n = k % 3 == 0 ? 360 : 1 + k % 11;
+    const double max_range = k % 2 ? 8.0 : 2.0;
+    std::vector<double> dx(n), dy(n), out(n);
+    const double a0 = ua(rng);
+    for (int i = 0; i < n; ++i) {
+      dx[i] = std::cos(a0 + i * 2.0 * M_PI / n);
+      dy[i] = std::sin(a0 + i * 2.0 * M_PI / n);
+    }
+    caster.castFan(x, y, dx.data(), dy.data(), n, max_range, out.data());
+    from_obstacle += g.occupiedAt(x, y) ? 1 : 0;
+    from_outside += std::isinf(g.clearance(x, y)) && !g.occupiedAt(x, y) ? 1 : 0;
+    for (int i = 0; i < n; ++i) {
+      const double alone = caster.castDirection(x, y, dx[i], dy[i], max_range);
+      ASSERT_EQ(out[i], alone) << x << " " << y << " ray " << i << " of " << n;
+      (std::isinf(alone) ? infinite : finite) += 1;
+    }
+  }
+  EXPECT_GT(from_obstacle, 0);
+  EXPECT_GT(from_outside, 0);
+  EXPECT_GT(finite, 1000);
+  EXPECT_GT(infinite, 1000);
+}
