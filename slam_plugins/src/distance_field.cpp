@@ -1,6 +1,9 @@
 #include "slam_plugins/distance_field.h"
 
 #include <stdexcept>
+#ifdef __SSE2__
+#include <emmintrin.h>
+#endif
 
 namespace slam_plugins {
 
@@ -158,6 +161,59 @@ void DistanceField::raise(const CellIndex& c) {
   s.flags &= static_cast<uint8_t>(~kRaiseFlag);
 }
 
+// Bit k set: neighbour k of the cell at `centre` (inside its tile, not on
+// the tile's border; its state s) gets nearer to s's obstacle through it:
+// within max_distance, not being raised, and with no nearer obstacle yet.
+unsigned DistanceField::improvable(const State* tile, int centre, const State& s) const {
+#ifdef __SSE2__
+  // The eight neighbours' states as 32-bit lanes (dx, dy, flags, spare bytes),
+  // in kNeighbours order: (-33, -32, -31, -1) and (+1, +31, +32, +33).
+  static_assert(sizeof(State) == 4 && kTileSize == 32, "lanes assume 4-byte states in 32-cell rows");
+  const __m128 top = _mm_loadu_ps(reinterpret_cast<const float*>(tile + centre - kTileSize - 1));
+  const __m128 mid = _mm_loadu_ps(reinterpret_cast<const float*>(tile + centre - 1));
+  const __m128 bottom = _mm_loadu_ps(reinterpret_cast<const float*>(tile + centre + kTileSize - 2));
+  const __m128 top2_mid0 = _mm_shuffle_ps(top, mid, _MM_SHUFFLE(0, 0, 2, 2));
+  const __m128 mid2_bottom1 = _mm_shuffle_ps(mid, bottom, _MM_SHUFFLE(1, 1, 2, 2));
+  const __m128i lanes[2] = {_mm_castps_si128(_mm_shuffle_ps(top, top2_mid0, _MM_SHUFFLE(2, 0, 1, 0))),
+                            _mm_castps_si128(_mm_shuffle_ps(mid2_bottom1, bottom, _MM_SHUFFLE(3, 2, 2, 0)))};
+  // (dx, dy) of c's obstacle minus each step, as 16-bit pairs: madd gives the squares' sums.
+  const __m128i own = _mm_set1_epi32(static_cast<int>((static_cast<uint32_t>(static_cast<uint16_t>(s.dy)) << 16) |
+                                                      static_cast<uint16_t>(s.dx)));
+  const __m128i steps[2] = {_mm_setr_epi16(-1, -1, 0, -1, 1, -1, -1, 0), _mm_setr_epi16(1, 0, -1, 1, 0, 1, 1, 1)};
+  const __m128i low_byte = _mm_set1_epi32(0xff), none = _mm_set1_epi32(0x80);
+  const __m128i raise_bit = _mm_set1_epi32(kRaiseFlag << 16), max_sq = _mm_set1_epi32(max_squared_);
+  unsigned mask = 0;
+  for (int h = 0; h < 2; ++h) {
+    const __m128i v = lanes[h];
+    const __m128i offered = _mm_sub_epi16(own, steps[h]);
+    const __m128i sq = _mm_madd_epi16(offered, offered);
+    // The neighbour's own (dx, dy) as 16-bit pairs, sign-extended.
+    const __m128i dx = _mm_and_si128(_mm_srai_epi16(_mm_slli_epi16(v, 8), 8), _mm_set1_epi32(0xffff));
+    const __m128i dy = _mm_slli_epi32(_mm_srai_epi16(v, 8), 16);
+    const __m128i own_pair = _mm_or_si128(dx, dy);
+    const __m128i current = _mm_madd_epi16(own_pair, own_pair);
+    const __m128i is_none = _mm_cmpeq_epi32(_mm_and_si128(v, low_byte), none);
+    const __m128i nearer = _mm_or_si128(is_none, _mm_cmplt_epi32(sq, current));
+    const __m128i raising = _mm_cmpeq_epi32(_mm_and_si128(v, raise_bit), raise_bit);
+    const __m128i too_far = _mm_cmpgt_epi32(sq, max_sq);
+    const __m128i ok = _mm_andnot_si128(_mm_or_si128(raising, too_far), nearer);
+    mask |= static_cast<unsigned>(_mm_movemask_ps(_mm_castsi128_ps(ok))) << (4 * h);
+  }
+  return mask;
+#else
+  unsigned mask = 0;
+  for (int k = 0; k < 8; ++k) {
+    const int dx = s.dx - kNeighbours[k][0], dy = s.dy - kNeighbours[k][1];
+    const int sq = squared(dx, dy);
+    const State& sn = tile[centre + kTileOffsets[k]];
+    if (sq > max_squared_ || (sn.flags & kRaiseFlag)) continue;
+    if (sn.dx != kNone && sq >= squared(sn.dx, sn.dy)) continue;
+    mask |= 1u << k;
+  }
+  return mask;
+#endif
+}
+
 // Offers the obstacle of `c` to its neighbours.
 void DistanceField::lower(const CellIndex& c, const State& s) {
   const int ox = c.x + s.dx, oy = c.y + s.dy;
@@ -168,22 +224,15 @@ void DistanceField::lower(const CellIndex& c, const State& s) {
     // neighbour's offset to c's obstacle is c's offset minus the step.
     const int tx = TileGrid<State>::tileOf(c.x), ty = TileGrid<State>::tileOf(c.y);
     const int centre = TileGrid<State>::indexInTile(c.x, c.y);
-    const State* ro = state_.tileData(tx, ty);
-    State* st = nullptr;
-    float* dt = nullptr;
-    for (int k = 0; k < 8; ++k) {
+    unsigned mask = improvable(state_.tileData(tx, ty), centre, s);
+    if (!mask) return;
+    State* st = state_.mutableTileData(tx, ty);
+    float* dt = distance_.mutableTileData(tx, ty);
+    for (; mask; mask &= mask - 1) {
+      const int k = __builtin_ctz(mask);
       const int dx = s.dx - kNeighbours[k][0], dy = s.dy - kNeighbours[k][1];
       const int sq = squared(dx, dy);
-      if (sq > max_squared_) continue;
       const int at = centre + kTileOffsets[k];
-      const State sn = ro[at];
-      if (sn.flags & kRaiseFlag) continue;
-      if (sn.dx != kNone && sq >= squared(sn.dx, sn.dy)) continue;
-      if (!st) {
-        st = state_.mutableTileData(tx, ty);
-        dt = distance_.mutableTileData(tx, ty);
-        ro = st;
-      }
       State& w = st[at];
       w.dx = static_cast<int8_t>(dx);
       w.dy = static_cast<int8_t>(dy);

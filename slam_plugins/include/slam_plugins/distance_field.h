@@ -172,6 +172,7 @@ class DistanceField {
   void clearCell(const CellIndex& c, State& s);
   void raise(const CellIndex& c);
   void lower(const CellIndex& c, const State& s);
+  unsigned improvable(const State* tile, int centre, const State& s) const;
 
   Options options_;
   double inv_resolution_;
