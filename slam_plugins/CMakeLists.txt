@@ -36,6 +36,12 @@ if(CATKIN_ENABLE_TESTING)
   target_include_directories(test_likelihood_field PRIVATE ${wheelchair_sim_INCLUDE_DIRS})
   target_link_libraries(test_likelihood_field slam_core ${wheelchair_sim_LIBRARIES} gtest_main)
   target_compile_definitions(test_likelihood_field PRIVATE SLAM_PLUGINS_CONFIG_DIR="${CMAKE_CURRENT_SOURCE_DIR}/config")
+  # The map core's portable code paths (what CPUs without SSE2 run), built
+  # from the same sources without SSE2 and held to the same tests.
+  catkin_add_gtest(test_map_core_portable test/test_map_core.cpp src/distance_field.cpp src/occupancy_map.cpp
+    src/scan_matcher.cpp)
+  target_compile_definitions(test_map_core_portable PRIVATE SLAM_PLUGINS_NO_SSE)
+  target_link_libraries(test_map_core_portable ${wheelchair_hw_LIBRARIES} gtest_main)
 endif()
 # --- end of likelihood_field ---
 

@@ -1,9 +1,6 @@
 #include "slam_plugins/distance_field.h"
 
 #include <stdexcept>
-#ifdef __SSE2__
-#include <emmintrin.h>
-#endif
 
 namespace slam_plugins {
 
@@ -165,7 +162,7 @@ void DistanceField::raise(const CellIndex& c) {
 // the tile's border; its state s) gets nearer to s's obstacle through it:
 // within max_distance, not being raised, and with no nearer obstacle yet.
 unsigned DistanceField::improvable(const State* tile, int centre, const State& s) const {
-#ifdef __SSE2__
+#ifdef SLAM_PLUGINS_SSE2
   // The eight neighbours' states as 32-bit lanes (dx, dy, flags, spare bytes),
   // in kNeighbours order: (-33, -32, -31, -1) and (+1, +31, +32, +33).
   static_assert(sizeof(State) == 4 && kTileSize == 32, "lanes assume 4-byte states in 32-cell rows");

@@ -1,13 +1,12 @@
 #include "slam_plugins/scan_matcher.h"
 
+#include "slam_plugins/distance_field.h"
+
 #include <Eigen/Cholesky>
 #include <Eigen/LU>
 #include <algorithm>
 #include <cmath>
 #include <limits>
-#ifdef __SSE2__
-#include <emmintrin.h>
-#endif
 
 namespace slam_plugins {
 
@@ -81,14 +80,14 @@ typedef DistanceField::Corners F4;
 // would take the floats apart one by one.
 // The first or the last two floats of f, as doubles.
 inline V2 lowPair(F4 f) {
-#ifdef __SSE2__
+#ifdef SLAM_PLUGINS_SSE2
   return reinterpret_cast<V2>(_mm_cvtps_pd(reinterpret_cast<__m128>(f)));
 #else
   return V2{f[0], f[1]};
 #endif
 }
 inline V2 highPair(F4 f) {
-#ifdef __SSE2__
+#ifdef SLAM_PLUGINS_SSE2
   const __m128 m = reinterpret_cast<__m128>(f);
   return reinterpret_cast<V2>(_mm_cvtps_pd(_mm_movehl_ps(m, m)));
 #else
@@ -97,7 +96,7 @@ inline V2 highPair(F4 f) {
 }
 // Of corners (d00, d10, d01, d11): (d10 - d00, d01 - d00, d11 - d01, d11 - d10).
 inline F4 cornerDifferences(F4 c) {
-#ifdef __SSE2__
+#ifdef SLAM_PLUGINS_SSE2
   const __m128 m = reinterpret_cast<__m128>(c);
   return reinterpret_cast<F4>(
       _mm_sub_ps(_mm_shuffle_ps(m, m, _MM_SHUFFLE(3, 3, 2, 1)), _mm_shuffle_ps(m, m, _MM_SHUFFLE(1, 2, 0, 0))));
@@ -107,14 +106,14 @@ inline F4 cornerDifferences(F4 c) {
 }
 // (a0, b0, a1, b1) and (a2, b2, a3, b3).
 inline F4 interleaveLow(F4 a, F4 b) {
-#ifdef __SSE2__
+#ifdef SLAM_PLUGINS_SSE2
   return reinterpret_cast<F4>(_mm_unpacklo_ps(reinterpret_cast<__m128>(a), reinterpret_cast<__m128>(b)));
 #else
   return F4{a[0], b[0], a[1], b[1]};
 #endif
 }
 inline F4 interleaveHigh(F4 a, F4 b) {
-#ifdef __SSE2__
+#ifdef SLAM_PLUGINS_SSE2
   return reinterpret_cast<F4>(_mm_unpackhi_ps(reinterpret_cast<__m128>(a), reinterpret_cast<__m128>(b)));
 #else
   return F4{a[2], b[2], a[3], b[3]};

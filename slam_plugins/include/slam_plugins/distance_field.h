@@ -4,8 +4,13 @@
 #include <cmath>
 #include <cstdint>
 #include <vector>
-#ifdef __SSE__
-#include <xmmintrin.h>
+
+// The SSE2 code paths of the map core (distance field, scan matcher), or the
+// portable ones of other CPUs (defining SLAM_PLUGINS_NO_SSE picks those here:
+// a test builds them so).
+#if defined(__SSE2__) && !defined(SLAM_PLUGINS_NO_SSE)
+#define SLAM_PLUGINS_SSE2 1
+#include <emmintrin.h>
 #endif
 
 #include "slam_plugins/cell_index.h"
@@ -83,7 +88,7 @@ class DistanceField {
       }
       if (!cursor.cells) return false;
       const float* p = cursor.cells + TileGrid<float>::indexInTile(i, j);
-#ifdef __SSE__
+#ifdef SLAM_PLUGINS_SSE2
       // Two 8-byte loads (GCC makes four of the generic form).
       const __m128 low = _mm_loadl_pi(_mm_setzero_ps(), reinterpret_cast<const __m64*>(p));
       d = reinterpret_cast<Corners>(_mm_loadh_pi(low, reinterpret_cast<const __m64*>(p + TileGrid<float>::kTileSize)));
