@@ -185,33 +185,27 @@ void sumPointsCauchy(const DistanceField& field, const std::vector<Point2D>& poi
     const V2 t00 = wgx * gx, t01 = wgx * gy, t02 = wgx * jt, t11 = wgy * gy, t12 = wgy * jt, t22 = wjt * jt;
     const V2 tg0 = wgx * r, tg1 = wgy * r, tg2 = wjt * r, tsq = wr * r;
     const V2 counted = (V2)((L2)one & (L2)(r < vinlier));
-    product *= f[0];
-    if (product > 1e200) {
-      log_sum += std::log(product);
-      product = 1.0;
-    }
-    h00_h01 += V2{t00[0], t01[0]};
-    h02_h12 += V2{t02[0], t12[0]};
-    h11_h22 += V2{t11[0], t22[0]};
-    g0_g1 += V2{tg0[0], tg1[0]};
-    g2_wsq += V2{tg2[0], tsq[0]};
-    wsum += w[0];
+    // Lane l's terms onto the sums, the first point's before the second's.
+    auto add = [&](int l) {
+      product *= f[l];
+      if (product > 1e200) {
+        log_sum += std::log(product);
+        product = 1.0;
+      }
+      h00_h01 += V2{t00[l], t01[l]};
+      h02_h12 += V2{t02[l], t12[l]};
+      h11_h22 += V2{t11[l], t22[l]};
+      g0_g1 += V2{tg0[l], tg1[l]};
+      g2_wsq += V2{tg2[l], tsq[l]};
+      wsum += w[l];
+    };
+    add(0);
     if (!pair) {
       inliers[0] += counted[0];
       break;
     }
     inliers += counted;
-    product *= f[1];
-    if (product > 1e200) {
-      log_sum += std::log(product);
-      product = 1.0;
-    }
-    h00_h01 += V2{t00[1], t01[1]};
-    h02_h12 += V2{t02[1], t12[1]};
-    h11_h22 += V2{t11[1], t22[1]};
-    g0_g1 += V2{tg0[1], tg1[1]};
-    g2_wsq += V2{tg2[1], tsq[1]};
-    wsum += w[1];
+    add(1);
   }
   out.h00 = h00_h01[0];
   out.h01 = h00_h01[1];

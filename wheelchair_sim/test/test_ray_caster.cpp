@@ -30,6 +30,16 @@ double slowCast(const ObstacleGrid& g, double x, double y, double angle, double 
   }
   return INFINITY;
 }
+// count random boxes of 1 to max_side cells in a w x h grid.
+std::vector<uint8_t> randomBoxes(std::mt19937& rng, int w, int h, int count, int max_side) {
+  std::vector<uint8_t> cells(w * h, 0);
+  for (int k = 0; k < count; ++k) {
+    const int bx = rng() % w, by = rng() % h, bw = 1 + rng() % max_side, bh = 1 + rng() % max_side;
+    for (int y = by; y < std::min(h, by + bh); ++y)
+      for (int x = bx; x < std::min(w, bx + bw); ++x) cells[y * w + x] = 1;
+  }
+  return cells;
+}
 }  // namespace
 
 TEST(RayCaster, AnalyticWallsOfARoom) {
@@ -71,13 +81,7 @@ TEST(RayCaster, OpenGridWithoutObstaclesReturnsInfinity) {
 TEST(RayCaster, AgreesWithFineMarchingOnRandomClutter) {
   std::mt19937 rng(42);
   const int w = 120, h = 90;
-  std::vector<uint8_t> cells(w * h, 0);
-  for (int k = 0; k < 60; ++k) {  // random boxes
-    const int bx = rng() % w, by = rng() % h, bw = 1 + rng() % 6, bh = 1 + rng() % 6;
-    for (int y = by; y < std::min(h, by + bh); ++y)
-      for (int x = bx; x < std::min(w, bx + bw); ++x) cells[y * w + x] = 1;
-  }
-  const ObstacleGrid g(w, h, 0.05, -1.0, -2.0, cells);
+  const ObstacleGrid g(w, h, 0.05, -1.0, -2.0, randomBoxes(rng, w, h, 60, 6));
   const RayCaster caster(g);
   std::uniform_real_distribution<double> ux(-1.0, 5.0), uy(-2.0, 2.5), ua(-M_PI, M_PI);
   int compared = 0;
@@ -102,13 +106,8 @@ TEST(RayCaster, FanGivesEachSingleRayBitForBit) {
   // grid, stopped by the range while jumping, in fans of any size.
   std::mt19937 rng(7);
   const int w = 220, h = 160;
-  std::vector<uint8_t> cells(w * h, 0);
-  for (int k = 0; k < 25; ++k) {  // sparse boxes: long jumps between them
-    const int bx = rng() % w, by = rng() % h, bw = 1 + rng() % 8, bh = 1 + rng() % 8;
-    for (int y = by; y < std::min(h, by + bh); ++y)
-      for (int x = bx; x < std::min(w, bx + bw); ++x) cells[y * w + x] = 1;
-  }
-  const ObstacleGrid g(w, h, 0.05, -1.0, -2.0, cells);
+  // Sparse boxes: long jumps between them.
+  const ObstacleGrid g(w, h, 0.05, -1.0, -2.0, randomBoxes(rng, w, h, 25, 8));
   const RayCaster caster(g);
   std::uniform_real_distribution<double> ux(-2.0, 11.0), uy(-3.0, 6.0), ua(-M_PI, M_PI);
   int from_obstacle = 0, from_outside = 0, finite = 0, infinite = 0;
