@@ -20,19 +20,19 @@ double secondsSince(const std::chrono::steady_clock::time_point& t0) {
 
 GraphSlam::Options GraphSlam::readOptions(const SlamConfig& config) {
   const ConfigReader r = config.backendReader();
-  r.allowOnly({"submap_scans", "hit", "miss", "min_log_odds", "max_log_odds", "occupied_threshold", "max_free_range",
-               "max_distance", "loss", "loss_scale", "max_iterations", "inlier_distance", "point_spacing",
-               "max_points", "track_scans", "min_inlier_fraction", "max_correction", "max_rotation_correction",
-               "prior_sigma_xy", "prior_sigma_theta", "local_search", "local_search_trigger",
-               "local_search_linear_window", "local_search_angular_window", "local_search_linear_step",
-               "local_search_angular_step", "local_search_sigma", "local_search_point_spacing",
-               "stationary_tolerance", "loop_closure", "loop_max_distance", "loop_linear_window",
-               "loop_angular_window", "loop_angular_step", "loop_step_range", "loop_min_score", "loop_score_sigma",
-               "loop_levels", "loop_sampling", "loop_point_spacing", "loop_max_points", "loop_min_inlier_fraction",
-               "loop_max_refinement", "loop_grid_cache", "loop_track_nodes",
-               "loop_track_linear_window", "loop_track_angular_window", "sequential_sigma_xy", "sequential_sigma_theta",
-               "submap_sigma_xy", "submap_sigma_theta", "loop_sigma_xy", "loop_sigma_theta", "loop_loss",
-               "loop_loss_scale", "optimize_every", "optimizer_iterations", "final_iterations", "map_export"});
+  r.allowOnly(mapMatcherKeysAnd({"submap_scans", "track_scans", "prior_sigma_xy", "prior_sigma_theta",
+                                 "local_search", "local_search_trigger", "local_search_linear_window",
+                                 "local_search_angular_window", "local_search_linear_step",
+                                 "local_search_angular_step", "local_search_sigma", "local_search_point_spacing",
+                                 "stationary_tolerance", "loop_closure", "loop_max_distance", "loop_linear_window",
+                                 "loop_angular_window", "loop_angular_step", "loop_step_range", "loop_min_score",
+                                 "loop_score_sigma", "loop_levels", "loop_sampling", "loop_point_spacing",
+                                 "loop_max_points", "loop_min_inlier_fraction", "loop_max_refinement",
+                                 "loop_grid_cache", "loop_track_nodes", "loop_track_linear_window",
+                                 "loop_track_angular_window", "sequential_sigma_xy", "sequential_sigma_theta",
+                                 "submap_sigma_xy", "submap_sigma_theta", "loop_sigma_xy", "loop_sigma_theta",
+                                 "loop_loss", "loop_loss_scale", "optimize_every", "optimizer_iterations",
+                                 "final_iterations"}));
   Options o;
   o.submap_scans = r.integer("submap_scans", o.submap_scans);
   readMapMatcherOptions(r, o);

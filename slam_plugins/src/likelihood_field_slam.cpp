@@ -11,12 +11,11 @@ using wheelchair_hw::Pose2D;
 
 LikelihoodFieldSlam::Options LikelihoodFieldSlam::readOptions(const SlamConfig& config) {
   const ConfigReader r = config.backendReader();
-  r.allowOnly({"hit", "miss", "min_log_odds", "max_log_odds", "occupied_threshold", "free_threshold", "max_free_range", "max_distance",
-               "loss", "loss_scale", "max_iterations", "translation_tolerance", "rotation_tolerance", "inlier_distance",
-               "rotation_search", "rotation_search_step", "search_skip_score", "constant_velocity", "velocity_fallback_drop", "constant_velocity_margin",
-               "refine_ratio", "point_spacing", "max_points",
-               "track_scans", "min_inlier_fraction", "max_correction", "max_rotation_correction", "odometry_sigma_xy",
-               "odometry_sigma_xy_per_m", "odometry_sigma_theta", "odometry_sigma_theta_per_rad", "map_export"});
+  r.allowOnly(mapMatcherKeysAnd({"free_threshold", "translation_tolerance", "rotation_tolerance", "rotation_search",
+                                 "rotation_search_step", "search_skip_score", "constant_velocity",
+                                 "velocity_fallback_drop", "constant_velocity_margin", "refine_ratio", "track_scans",
+                                 "odometry_sigma_xy", "odometry_sigma_xy_per_m", "odometry_sigma_theta",
+                                 "odometry_sigma_theta_per_rad"}));
   Options o;
   readMapMatcherOptions(r, o);
   o.free_threshold = r.number("free_threshold", o.free_threshold);

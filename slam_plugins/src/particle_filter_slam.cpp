@@ -25,12 +25,10 @@ ParticleFilterSlam::~ParticleFilterSlam() = default;
 
 ParticleFilterSlam::Options ParticleFilterSlam::readOptions(const SlamConfig& config) {
   const ConfigReader r = config.backendReader();
-  r.allowOnly({"hit", "miss", "min_log_odds", "max_log_odds", "occupied_threshold", "max_free_range", "max_distance",
-               "loss", "loss_scale", "max_iterations", "inlier_distance", "point_spacing", "max_points",
-               "min_inlier_fraction", "max_correction", "max_rotation_correction", "prior_sigma_xy",
-               "prior_sigma_theta", "sigma_xy_per_m",
-               "sigma_xy_per_rad", "sigma_theta_per_m", "sigma_theta_per_rad", "proposal", "proposal_scale", "likelihood_beams",
-               "resample_threshold", "track_scans", "tracked_margin", "refine_ratio", "map_export"});
+  r.allowOnly(mapMatcherKeysAnd({"prior_sigma_xy", "prior_sigma_theta", "sigma_xy_per_m", "sigma_xy_per_rad",
+                                 "sigma_theta_per_m", "sigma_theta_per_rad", "proposal", "proposal_scale",
+                                 "likelihood_beams", "resample_threshold", "track_scans", "tracked_margin",
+                                 "refine_ratio"}));
   Options o;
   readMapMatcherOptions(r, o);
   o.prior_sigma_xy = r.number("prior_sigma_xy", o.prior_sigma_xy);

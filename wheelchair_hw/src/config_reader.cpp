@@ -143,6 +143,10 @@ std::vector<ConfigReader> ConfigReader::list(const std::string& key) const {
 }
 
 void ConfigReader::allowOnly(std::initializer_list<const char*> allowed) const {
+  allowOnly(std::vector<const char*>(allowed));
+}
+
+void ConfigReader::allowOnly(const std::vector<const char*>& allowed) const {
   std::set<std::string> names(allowed.begin(), allowed.end());
   for (const auto& item : node_) {
     const std::string key = item.first.as<std::string>();

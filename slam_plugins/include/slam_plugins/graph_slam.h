@@ -7,6 +7,7 @@
 
 #include "slam_plugins/branch_and_bound_matcher.h"
 #include "slam_plugins/correlative_scan_matcher.h"
+#include "slam_plugins/map_matcher_options.h"
 #include "slam_plugins/pose_graph.h"
 #include "slam_plugins/pose_graph_optimizer.h"
 #include "slam_plugins/scan_matcher.h"
@@ -40,29 +41,15 @@ namespace slam_plugins {
 class GraphSlam : public SlamBackendBase {
  public:
   // Keys of the "graph" section of a SLAM config, with defaults.
-  struct Options {
-    // Submaps: scans before the next submap starts (each submap gets twice
-    // this), log-odds updates, distance field bound (m).
+  // The shared keys (MapMatcherOptions: each submap's map, and the local
+  // scan matching as the likelihood_field backend's; the distance field
+  // reaching 0.5 m here) and these.
+  struct Options : MapMatcherOptions {
+    Options() { max_distance = 0.5; }
+    // Submaps: scans before the next submap starts (each submap gets twice this).
     int submap_scans = 35;
-    double hit = 0.85;
-    double miss = -0.4;
-    double min_log_odds = -2.0;
-    double max_log_odds = 3.5;
-    double occupied_threshold = 0.0;
-    double max_free_range = 0.0;  // m; 0: beams without return clear their full length
-    double max_distance = 0.5;    // m
 
-    // Local scan matching (as the likelihood_field backend).
-    std::string loss = "cauchy";  // squared | huber | cauchy | tukey
-    double loss_scale = 0.05;     // m
-    int max_iterations = 20;
-    double inlier_distance = 0.1;  // m
-    double point_spacing = 0.0;    // m; returns thinned to this spacing, 0: all
-    int max_points = 0;            // 0: no limit
-    bool track_scans = true;       // also match the scans between integrations
-    double min_inlier_fraction = 0.3;
-    double max_correction = 0.5;           // m
-    double max_rotation_correction = 0.5;  // rad
+    bool track_scans = true;               // also match the scans between integrations
     double prior_sigma_xy = 0.0;           // m; Gaussian prior towards the prediction, 0: none
     double prior_sigma_theta = 0.0;        // rad
     // A coarse exhaustive search round the prediction before the matcher, for
@@ -120,9 +107,6 @@ class GraphSlam : public SlamBackendBase {
     int optimize_every = 50;              // integrated scans between optimisations; 0: only at the end
     int optimizer_iterations = 15;
     int final_iterations = 50;
-
-    // map(): "trinary" (0 / 100 / -1) or "probability" (0..100 / -1).
-    std::string map_export = "trinary";
   };
 
   struct Stats {

@@ -4,6 +4,7 @@
 #include <vector>
 
 #include "slam_plugins/likelihood_field_map.h"
+#include "slam_plugins/map_matcher_options.h"
 #include "slam_plugins/scan_matcher.h"
 #include "slam_plugins/slam_backend_base.h"
 
@@ -24,27 +25,14 @@ namespace slam_plugins {
 class LikelihoodFieldSlam : public SlamBackendBase {
  public:
   // Keys of the "likelihood_field" section of a SLAM config, with defaults.
-  struct Options {
-    // Occupancy (log-odds) updates.
-    double hit = 0.85;
-    double miss = -0.4;
-    double min_log_odds = -2.0;
-    double max_log_odds = 3.5;
-    double occupied_threshold = 0.0;
+  // The shared keys (MapMatcherOptions, with its defaults) and these.
+  struct Options : MapMatcherOptions {
     // An obstacle of the distance field goes only when its log-odds fall
     // below this (hysteresis; equal to occupied_threshold: none).
     double free_threshold = 0.0;
-    double max_free_range = 0.0;  // m; 0: beams without return clear their full length
-    // Distance field bound (m).
-    double max_distance = 1.0;
-    // Scan matcher.
-    std::string loss = "cauchy";  // squared | huber | cauchy | tukey
-    double loss_scale = 0.05;     // m
-    int max_iterations = 20;
     // A match has converged when a step moves less than these (m, rad).
     double translation_tolerance = 1e-3;
     double rotation_tolerance = 1e-3;
-    double inlier_distance = 0.1;  // m
     // Headings tried around the prediction before refining (rad; 0: none),
     // and their spacing (ScanMatcher::Options::rotation_search).
     double rotation_search = 0.4;
@@ -67,16 +55,8 @@ class LikelihoodFieldSlam : public SlamBackendBase {
     double velocity_fallback_drop = 0.1;
     double constant_velocity_margin = 0.05;
     double refine_ratio = 1.3;
-    // Returns thinned to this spacing (m) and count before matching; 0: all.
-    double point_spacing = 0.0;
-    int max_points = 0;
     // Match every scan between integrations (false: odometry alone there).
     bool track_scans = true;
-    // Refuse a match with fewer inliers than this share, or one that moves
-    // the prediction further than max_correction (m) / max_rotation_correction (rad).
-    double min_inlier_fraction = 0.3;
-    double max_correction = 0.5;
-    double max_rotation_correction = 0.5;
     // A Gaussian prior towards the odometry prediction (motion model), so
     // that a match cannot slide along a featureless corridor: its standard
     // deviation grows with the odometry motion since the previous estimate,
@@ -88,8 +68,6 @@ class LikelihoodFieldSlam : public SlamBackendBase {
     double odometry_sigma_xy_per_m = 0.2;
     double odometry_sigma_theta = 0.0;
     double odometry_sigma_theta_per_rad = 0.2;
-    // map(): "trinary" (0 / 100 / -1) or "probability" (0..100 / -1).
-    std::string map_export = "trinary";
   };
 
   // Match statistics since configure().

@@ -7,6 +7,7 @@
 #include <vector>
 
 #include "slam_plugins/likelihood_field_map.h"
+#include "slam_plugins/map_matcher_options.h"
 #include "slam_plugins/particle.h"
 #include "slam_plugins/scan_matcher.h"
 #include "slam_plugins/slam_backend_base.h"
@@ -47,30 +48,16 @@ namespace slam_plugins {
 class ParticleFilterSlam : public SlamBackendBase {
  public:
   // Keys of the "particle_filter" section of a SLAM config, with defaults.
-  struct Options {
-    // Occupancy (log-odds) updates of every particle's map.
-    double hit = 0.85;
-    double miss = -0.4;
-    double min_log_odds = -2.0;
-    double max_log_odds = 3.5;
-    double occupied_threshold = 0.0;
-    double max_free_range = 8.0;  // m; beams without a return clear this far (0: their full length)
-    // Distance field bound (m): the reach of the scan matcher.
-    double max_distance = 0.5;
-    // Scan matcher (the proposal).
-    std::string loss = "cauchy";  // squared | huber | cauchy | tukey
-    double loss_scale = 0.05;     // m
-    int max_iterations = 15;
-    double inlier_distance = 0.1;  // m
-    // Returns thinned to this spacing (m) and count before matching; 0: all.
-    double point_spacing = 0.0;
-    int max_points = 0;
-    // A match with fewer inliers than this share, or one that moves the drawn
-    // pose further than max_correction (m) / max_rotation_correction (rad),
-    // is refused: the particle keeps the drawn pose.
-    double min_inlier_fraction = 0.3;
-    double max_correction = 0.5;
-    double max_rotation_correction = 0.5;
+  // The shared keys (MapMatcherOptions) and these. Every particle's map and
+  // the matcher of the proposal use the shared ones; different defaults:
+  // beams without a return clear 8 m, the field reaches 0.5 m, 15 matcher
+  // iterations. A refused match keeps the particle at its drawn pose.
+  struct Options : MapMatcherOptions {
+    Options() {
+      max_free_range = 8.0;
+      max_distance = 0.5;
+      max_iterations = 15;
+    }
     // A Gaussian prior of the matches towards their start (the drawn pose;
     // the odometry prediction when tracking), m and rad; 0: none. It only
     // matters where the scan leaves a direction free (a corridor), since it
@@ -112,8 +99,6 @@ class ParticleFilterSlam : public SlamBackendBase {
     // since the tracker can slide there.
     double tracked_margin = 0.05;
     double refine_ratio = 1.3;
-    // map(): "trinary" (0 / 100 / -1) or "probability" (0..100 / -1).
-    std::string map_export = "trinary";
   };
 
   // What the last integration did.

@@ -36,6 +36,7 @@ class ConfigReader {
 
   // Fails on any key of this map not in `allowed`.
   void allowOnly(std::initializer_list<const char*> allowed) const;
+  void allowOnly(const std::vector<const char*>& allowed) const;
 
   // Throws a ConfigError about `key` of this map.
   [[noreturn]] void fail(const std::string& key, const std::string& what) const;
