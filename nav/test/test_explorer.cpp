@@ -73,7 +73,8 @@ TEST_F(ExplorerInCorridor, AnAbortedGoalIsBlacklistedAndTheOtherFrontierFollows)
   EXPECT_GT(d.goal.x, 5.0);
   d = explorer.update(map, costmap, {2.0, 1.0, 0.0}, 4.0, Navigator::State::kAborted);
   EXPECT_EQ(d.kind, Explorer::Decision::Kind::kDone);
-  EXPECT_EQ(d.reason, "no frontier with a reachable goal left");
+  // The reason names the frontiers left: the corridor's two ends.
+  EXPECT_EQ(d.reason, "no frontier with a reachable goal left (2: 1.90 m at (-0.02, 1.00), 1.90 m at (6.03, 1.00))");
 }
 
 // The corridor with a room above it, 2 x 1 m, open to the unknown above, and

@@ -3,6 +3,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdio>
 #include <stdexcept>
 #include <utility>
 
@@ -260,7 +261,20 @@ Explorer::Decision Explorer::update(const wheelchair_hw::OccupancyGrid& map, con
     return d;
   }
   done_ = true;
-  last_drop_ = all.empty() ? "no frontier left" : "no frontier with a reachable goal left";
+  if (all.empty()) {
+    last_drop_ = "no frontier left";
+  } else {
+    // Which frontiers were left (the largest three), for whoever wonders why.
+    std::string left;
+    for (std::size_t k = 0; k < all.size() && k < 3; ++k) {
+      char text[96];
+      std::snprintf(text, sizeof text, "%s%.2f m at (%.2f, %.2f)", k ? ", " : "", all[k].size_m, all[k].centroid.x,
+                    all[k].centroid.y);
+      left += text;
+    }
+    if (all.size() > 3) left += ", ...";
+    last_drop_ = "no frontier with a reachable goal left (" + std::to_string(all.size()) + ": " + left + ")";
+  }
   d.kind = Decision::Kind::kDone;
   d.reason = last_drop_;
   return d;
