@@ -15,8 +15,6 @@ constexpr float kJumpDistance = 3.0f;
 constexpr float kJumpMargin = 1.5f;
 // Back from cell-by-cell walking to jumping once obstacles are this far again.
 constexpr float kResumeJumpDistance = 4.0f;
-// Rays that castFan() starts together.
-constexpr int kLanes = 4;
 
 // Narrows [t_in, t_out] to where u0 + t * d lies in [0, n); false if never.
 inline bool clipAxis(double u0, double d, int n, double& t_in, double& t_out) {
@@ -64,59 +62,7 @@ void RayCaster::castFan(double x, double y, const double* dir_x, const double* d
   const double u0 = (x - origin_x_) * inv_resolution_, v0 = (y - origin_y_) * inv_resolution_;
   const double t_max = max_range * inv_resolution_;
   if (u0 >= 0.0 && v0 >= 0.0 && u0 < width_ && v0 < height_) {
-    const int cx = static_cast<int>(u0), cy = static_cast<int>(v0);
-    const std::size_t start = static_cast<std::size_t>(cy) * width_ + cx;
-    if (occupied_[start]) {
-      for (int k = 0; k < n; ++k) out[k] = 0.0;
-      return;
-    }
-    // The first jumps through free space, four rays at a time: each jump
-    // waits on its look-up, and the four rays' look-ups overlap. Each ray
-    // then goes on alone from where it stopped, as walk() would have.
-    int k = 0;
-    for (; k + kLanes <= n; k += kLanes) {
-      double t[kLanes];
-      std::size_t cell[kLanes];
-      int cell_x[kLanes], cell_y[kLanes];
-      unsigned jumping = (1u << kLanes) - 1;
-      for (int r = 0; r < kLanes; ++r) {
-        t[r] = 0.0;
-        cell[r] = start;
-        cell_x[r] = cx;
-        cell_y[r] = cy;
-      }
-      while (jumping) {
-        for (int r = 0; r < kLanes; ++r) {
-          if (!(jumping & (1u << r))) continue;
-          const float d = distance_[cell[r]];
-          if (d < kJumpDistance) {
-            jumping &= ~(1u << r);
-            continue;
-          }
-          t[r] += d - kJumpMargin;
-          int jx = 0, jy = 0;
-          if (t[r] < t_max) {
-            jx = static_cast<int>(u0 + t[r] * dir_x[k + r]);
-            jy = static_cast<int>(v0 + t[r] * dir_y[k + r]);
-          }
-          if (t[r] >= t_max || static_cast<unsigned>(jx) >= static_cast<unsigned>(width_) ||
-              static_cast<unsigned>(jy) >= static_cast<unsigned>(height_)) {
-            t[r] = kInf;  // past the range or off the grid
-            jumping &= ~(1u << r);
-            continue;
-          }
-          cell_x[r] = jx;
-          cell_y[r] = jy;
-          cell[r] = static_cast<std::size_t>(jy) * width_ + jx;
-        }
-      }
-      for (int r = 0; r < kLanes; ++r) {
-        out[k + r] =
-            (t[r] == kInf ? kInf : walk(u0, v0, dir_x[k + r], dir_y[k + r], t[r], cell_x[r], cell_y[r], t_max)) *
-            resolution_;
-      }
-    }
-    for (; k < n; ++k) out[k] = castInside(u0, v0, dir_x[k], dir_y[k], t_max) * resolution_;
+    for (int k = 0; k < n; ++k) out[k] = castInside(u0, v0, dir_x[k], dir_y[k], t_max) * resolution_;
   } else {
     for (int k = 0; k < n; ++k) out[k] = castClipped(u0, v0, dir_x[k], dir_y[k], t_max) * resolution_;
   }

@@ -101,9 +101,9 @@ TEST(RayCaster, AgreesWithFineMarchingOnRandomClutter) {
 }
 
 TEST(RayCaster, FanGivesEachSingleRayBitForBit) {
-  // castFan() starts rays four at a time; each range must be the one the ray
-  // gets alone: from free cells, from inside an obstacle, from outside the
-  // grid, stopped by the range while jumping, in fans of any size.
+  // Each range of a fan must be the one the ray gets alone: from free cells,
+  // from inside an obstacle, from outside the grid, stopped by the range
+  // while jumping, in fans of any size.
   std::mt19937 rng(7);
   const int w = 220, h = 160;
   // Sparse boxes: long jumps between them.
