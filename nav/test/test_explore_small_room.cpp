@@ -1,6 +1,6 @@
 // Checks the exploration of the small room from outside (explore_small_room.test):
-// the Explore nodelet reports that no frontier is left, SLAM's /map then shows
-// the room's free floor, and the chair never touched a wall on the way (the
+// the Explore nodelet reports that no frontier is left that it can get to,
+// SLAM's /map then shows the room's free floor with no frontier inside the room, and the chair never touched a wall on the way (the
 // simulator's ground truth stays inside the room, clear of its walls). Then
 // the MoveBase action, as a move_base client uses it: a goal in the room
 // succeeds with the chair there, a goal in a wall is aborted with the reason.
@@ -18,6 +18,7 @@
 #include <cmath>
 #include <mutex>
 #include <string>
+#include <utility>
 #include <vector>
 
 namespace {
@@ -90,10 +91,63 @@ TEST(ExploreSmallRoom, ExploresUntilNoFrontierIsLeft) {
   RecordProperty("slam_error_max_m", std::to_string(slam_error.largest()));
   ASSERT_TRUE(done) << "no 'exploration done' on " << status_topic << " (last: "
                     << (statuses.empty() ? "none" : statuses.back()) << ")";
-  bool no_frontier = false;
-  for (const std::string& s : statuses) no_frontier = no_frontier || s == "exploration done: no frontier left";
-  EXPECT_TRUE(no_frontier) << "last status: " << statuses.back();
+  // It ended because no frontier was left that the chair could get to (not
+  // by a time limit or an error).
+  bool ended_on_frontiers = false;
+  for (const std::string& s : statuses) {
+    ended_on_frontiers = ended_on_frontiers || s.rfind("exploration done: no frontier", 0) == 0;
+  }
+  EXPECT_TRUE(ended_on_frontiers) << "last status: " << statuses.back();
   ASSERT_TRUE(have_map);
+  // And nothing of the room is left to explore: no frontier (unknown cells
+  // next to mapped floor, 8-connected, as large as the explorer's smallest,
+  // 0.5 m) inside the room. Frontiers may be left beyond the walls, where a
+  // heading error of SLAM drew a stretch of a 20 m wall a second time (then
+  // the status says "no frontier with a reachable goal left").
+  const int w = static_cast<int>(map.info.width), h = static_cast<int>(map.info.height);
+  auto at = [&](int x, int y) { return map.data[static_cast<std::size_t>(y) * w + x]; };
+  auto freeCell = [&](int x, int y) { return x >= 0 && y >= 0 && x < w && y < h && at(x, y) >= 0 && at(x, y) < 50; };
+  auto frontierCell = [&](int x, int y) {
+    return x >= 0 && y >= 0 && x < w && y < h && at(x, y) < 0 &&
+           (freeCell(x + 1, y) || freeCell(x - 1, y) || freeCell(x, y + 1) || freeCell(x, y - 1));
+  };
+  std::vector<uint8_t> seen(map.data.size(), 0);
+  int inside = 0, beyond = 0;
+  std::string first_inside;
+  for (int y0 = 0; y0 < h; ++y0) {
+    for (int x0 = 0; x0 < w; ++x0) {
+      if (seen[static_cast<std::size_t>(y0) * w + x0] || !frontierCell(x0, y0)) continue;
+      std::vector<std::pair<int, int>> group{{x0, y0}};
+      seen[static_cast<std::size_t>(y0) * w + x0] = 1;
+      double sum_x = 0.0, sum_y = 0.0;
+      for (std::size_t k = 0; k < group.size(); ++k) {
+        const auto [x, y] = group[k];
+        sum_x += x;
+        sum_y += y;
+        for (int dy = -1; dy <= 1; ++dy) {
+          for (int dx = -1; dx <= 1; ++dx) {
+            const int nx = x + dx, ny = y + dy;
+            if (!frontierCell(nx, ny) || seen[static_cast<std::size_t>(ny) * w + nx]) continue;
+            seen[static_cast<std::size_t>(ny) * w + nx] = 1;
+            group.emplace_back(nx, ny);
+          }
+        }
+      }
+      if (group.size() * map.info.resolution < 0.5) continue;
+      // The group's centroid in the world (the map frame is at the world's (-6, 0)).
+      const double wx = map.info.origin.position.x + (sum_x / group.size() + 0.5) * map.info.resolution - 6.0;
+      const double wy = map.info.origin.position.y + (sum_y / group.size() + 0.5) * map.info.resolution;
+      if (std::fabs(wx) < 10.0 - 0.1 && std::fabs(wy) < 4.0 - 0.1) {  // (not on a wall's face)
+        if (inside++ == 0) first_inside = "(" + std::to_string(wx) + ", " + std::to_string(wy) + ")";
+      } else {
+        ++beyond;
+      }
+    }
+  }
+  RecordProperty("frontiers_inside_the_room", std::to_string(inside));
+  RecordProperty("frontiers_beyond_the_walls", std::to_string(beyond));
+  EXPECT_EQ(inside, 0) << "a frontier inside the room, the first at " << first_inside
+                       << " in the world; last status: " << statuses.back();
   // The room's floor: 20 x 8 m less the chair's own blind spots; at 5 cm, 64,000 cells.
   int free_cells = 0;
   for (int8_t v : map.data) free_cells += v >= 0 && v < 50 ? 1 : 0;
