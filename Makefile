@@ -73,7 +73,7 @@ test: setup build
 # The main job: the placement optimisation of the dissertation's use case 1
 # (one LiDAR; perimeter, orientation and FOV free) with a budget that takes
 # about three minutes on two cores; writes build/demo/report.md and prints the best placement.
-DEMO_BUDGET ?= 1200
+DEMO_BUDGET ?= 4200
 demo: setup build
 	@rm -rf $(BUILD)/demo
 	@$(DEVEL) && rosrun placement_opt optimise --config $(CURDIR)/placement_opt/config/use_case_1.yaml \
