@@ -51,8 +51,8 @@ with how far ours is from an exact march on those same beams (0 means MRPT is th
 # The SLAM comparison of issue 3 (docs/slam_results.md): every backend on the
 # Freiburg datasets and the simulated ones, one run at a time on one thread,
 # written to build/slam_compare; its tables go into the record and to stdout.
-# It runs once (about half an hour on 2 busy cores: mrpt_rbpf on MIT CSAIL alone
-# takes minutes); BENCH_SLAM=0 skips it.
+# It runs once (about 40 minutes: mrpt_rbpf alone takes some 20 of them, 12 on
+# Intel); BENCH_SLAM=0 skips it.
 if [ "${BENCH_SLAM:-1}" != 0 ]; then
   root=$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)
   slam_out=$root/build/slam_compare

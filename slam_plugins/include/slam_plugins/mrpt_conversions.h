@@ -58,8 +58,10 @@ class MrptConversions {
   // -1 never observed; kTrinary: 100 where more likely occupied, 0 where more
   // likely free, -1 never observed or undecided.
   enum class Export { kProbability, kTrinary };
+  // The grid's cells keep their places; (shift_x, shift_y) is added to its origin.
   static wheelchair_hw::OccupancyGrid toOccupancyGrid(const mrpt::maps::COccupancyGridMap2D& grid,
-                                                      Export mode = Export::kProbability);
+                                                      Export mode = Export::kProbability, double shift_x = 0.0,
+                                                      double shift_y = 0.0);
 
   static mrpt::slam::CICP::TConfigParams toIcpParams(const MrptIcpOptions& o);
 

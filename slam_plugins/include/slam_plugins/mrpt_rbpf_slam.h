@@ -15,13 +15,15 @@ namespace slam_plugins {
 // with one occupancy grid per particle (SlamOptions::particles of them;
 // SlamOptions::seed seeds MRPT's global random generator at configure()).
 // Every integration (the base's motion gate) is one particle-filter step
-// and one map update: MRPT's own insertion and localisation distances are
-// bypassed (debugForceInsertion), so it drops nothing the gate chose.
+// and, when map_insertion_distance and _angle are 0, one map update: MRPT's
+// own insertion and localisation distances are then bypassed
+// (debugForceInsertion), so it drops nothing the gate chose. By default the
+// map updates are spaced out (2 m or 30 deg), the filter steps are not.
 //
 // Proposals (key "proposal"):
-//   icp      MRPT's pfOptimalProposal with grid maps: ICP of the scan
-//            against each particle's grid, then a sample from the ICP's
-//            Gaussian (Grisetti et al.'s improved proposal, approximated);
+//   icp      MRPT's pfOptimalProposal: ICP of the scan against each
+//            particle's points map (or grid, icp_map), then a sample from the
+//            ICP's Gaussian (Grisetti et al.'s improved proposal, approximated);
 //   optimal  MRPT's pfAuxiliaryPFOptimal: Blanco et al.'s optimal sampling
 //            from the motion model, weighted by the grid's likelihood field;
 //   standard MRPT's pfStandardProposal: motion-model samples.
@@ -40,20 +42,27 @@ class MrptRbpfSlam : public SlamBackendBase {
   // Keys of the "mrpt_rbpf" section of a SLAM config, with defaults.
   struct Options {
     std::string proposal = "icp";         // icp | optimal | standard (see above)
-    std::string resampling = "systematic";  // multinomial | residual | stratified | systematic
+    std::string resampling = "multinomial";  // multinomial | residual | stratified | systematic
     double resampling_threshold = 0.5;    // resample when the effective sample size / N drops below (BETA)
     int optimal_max_samples = 100;        // optimal: candidate samples per particle at most
     double pow_factor = 1.0;              // exponent on the observation likelihood, (0, 1]
     double max_loglikelihood_range = 15.0;  // log-weights are clipped to this range below the best
-    double icp_min_quality = 0.7;         // icp: ICP goodness MRPT treats as a good match (ICPGlobalAlign_MinQuality)
-    std::string icp_map = "grid";         // icp: align to each particle's grid, or to a points map it also keeps (points)
-    // icp_* keys, for the icp proposal: matching against a grid searches every
-    // cell within the thresholds, so they are tighter than MRPT's defaults
-    // (0.3 m, no growth with range: faster and more accurate on small_room).
+    double icp_min_quality = 0.8;         // icp: ICP goodness MRPT treats as a good match (ICPGlobalAlign_MinQuality)
+    std::string icp_map = "points";       // icp: align to a points map each particle also keeps (points), or to its grid
+    // icp_* keys, for the icp proposal. The defaults here, with icp_map points,
+    // resampling multinomial, icp_min_quality 0.8 and the map updates spaced
+    // out (below), are the settings of MRPT's own example for the Intel lab
+    // (gridmapping_RBPF_ICPbased_intel.ini): with them the filter holds on the
+    // Freiburg datasets, where with ICP against the grid and a map update at
+    // every integration it lost track on Intel (docs/slam_results.md).
     MrptIcpOptions icp = [] {
       MrptIcpOptions o;
-      o.threshold_dist = 0.3;
-      o.threshold_ang = 0.0;
+      o.algorithm = "levenberg_marquardt";
+      o.max_iterations = 60;
+      o.threshold_dist = 1.0;
+      o.threshold_ang = 0.087;
+      o.alfa = 0.5;
+      o.smallest_threshold_dist = 0.1;
       return o;
     }();
     // MRPT's Gaussian odometry model (CActionRobotMovement2D, mmGaussian) for
@@ -75,11 +84,17 @@ class MrptRbpfSlam : public SlamBackendBase {
     double occupancy_certainty = 0.65;    // per-scan occupancy update, in (0.5, 1)
     double range_std = 0.01;              // m, range noise MRPT assumes
     std::string map_export = "probability";  // probability (0..100 / -1) | trinary (0 / 100 / -1)
+    // The particles' maps take a scan only after this much motion since their
+    // last update (MRPT's insertionLin/AngDistance); the filter still steps on
+    // every integration. Both 0: every integration updates the maps.
+    double map_insertion_distance = 2.0;  // m
+    double map_insertion_angle = 0.52;    // rad (30 deg)
     bool verbose = false;                 // let MRPT print its progress to the console
   };
 
   struct Stats {
-    uint64_t steps = 0;  // particle-filter steps (= integrations)
+    uint64_t steps = 0;        // particle-filter steps (= integrations)
+    uint64_t map_updates = 0;  // of those, the ones that also updated the maps (the first cloud included)
   };
 
   MrptRbpfSlam();

@@ -129,9 +129,11 @@ mrpt::obs::CActionCollection MrptConversions::toOdometryAction(
   return actions;
 }
 
-OccupancyGrid MrptConversions::toOccupancyGrid(const mrpt::maps::COccupancyGridMap2D& grid, Export mode) {
+OccupancyGrid MrptConversions::toOccupancyGrid(const mrpt::maps::COccupancyGridMap2D& grid, Export mode,
+                                               double shift_x, double shift_y) {
   const int w = static_cast<int>(grid.getSizeX()), h = static_cast<int>(grid.getSizeY());
-  OccupancyGrid out(w, h, grid.getResolution(), grid.getXMin(), grid.getYMin(), OccupancyGrid::kUnknown);
+  OccupancyGrid out(w, h, grid.getResolution(), grid.getXMin() + shift_x, grid.getYMin() + shift_y,
+                    OccupancyGrid::kUnknown);
   const auto& raw = grid.getRawMap();
   for (int cy = 0; cy < h; ++cy) {
     for (int cx = 0; cx < w; ++cx) {

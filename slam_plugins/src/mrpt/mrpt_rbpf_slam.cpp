@@ -25,9 +25,15 @@ struct MrptRbpfSlam::Impl {
   std::unique_ptr<mrpt::slam::CMetricMapBuilderRBPF> builder;
   mrpt::obs::CActionRobotMovement2D::TMotionModelOptions motion;
   Pose2D last_odometry;  // at the last integration
+  // MRPT works in a frame shifted to the first pose (its grids start at
+  // +-10 m round their origin and grow to whatever they must cover: odometry
+  // far from its origin would make every particle's grid that large).
+  Pose2D anchor;
+  Pose2D toMap(const Pose2D& local) const { return anchor * local; }
   double last_stamp = -1e300;
   bool started = false;
   uint64_t steps = 0;
+  uint64_t map_updates = 0;
 
   // The particle with the largest weight (MRPT keeps log-weights).
   std::size_t best() const {
@@ -50,7 +56,8 @@ MrptRbpfSlam::Options MrptRbpfSlam::readOptions(const SlamConfig& config) {
                "icp_threshold_dist", "icp_threshold_ang", "icp_alfa", "icp_smallest_threshold_dist",
                "icp_only_unique_robust", "icp_decimation", "motion_a1", "motion_a2", "motion_a3", "motion_a4",
                "motion_min_std_xy", "motion_min_std_phi", "lf_sigma", "lf_decimation", "lf_max_distance", "lf_z_hit",
-               "lf_z_random", "lf_cache", "occupancy_certainty", "range_std", "map_export", "verbose"});
+               "lf_z_random", "lf_cache", "occupancy_certainty", "range_std", "map_export", "map_insertion_distance",
+               "map_insertion_angle", "verbose"});
   Options o;
   o.proposal = r.text("proposal", o.proposal);
   o.resampling = r.text("resampling", o.resampling);
@@ -76,6 +83,8 @@ MrptRbpfSlam::Options MrptRbpfSlam::readOptions(const SlamConfig& config) {
   o.occupancy_certainty = r.number("occupancy_certainty", o.occupancy_certainty);
   o.range_std = r.number("range_std", o.range_std);
   o.map_export = r.text("map_export", o.map_export);
+  o.map_insertion_distance = r.number("map_insertion_distance", o.map_insertion_distance);
+  o.map_insertion_angle = r.number("map_insertion_angle", o.map_insertion_angle);
   o.verbose = r.boolean("verbose", o.verbose);
 
   if (o.proposal != "icp" && o.proposal != "optimal" && o.proposal != "standard") {
@@ -91,6 +100,9 @@ MrptRbpfSlam::Options MrptRbpfSlam::readOptions(const SlamConfig& config) {
   if (!(o.max_loglikelihood_range > 0.0)) r.fail("max_loglikelihood_range", "must be > 0");
   if (!(o.icp_min_quality >= 0.0 && o.icp_min_quality <= 1.0)) r.fail("icp_min_quality", "must be in [0, 1]");
   if (o.icp_map != "grid" && o.icp_map != "points") r.fail("icp_map", "must be grid or points");
+  if (o.icp_map == "grid" && o.icp.algorithm == "levenberg_marquardt") {
+    r.fail("icp_algorithm", "levenberg_marquardt needs icp_map: points (MRPT's LM ICP aligns two point maps)");
+  }
   if (!(o.motion_a1 >= 0.0)) r.fail("motion_a1", "must be >= 0");
   if (!(o.motion_a2 >= 0.0)) r.fail("motion_a2", "must be >= 0");
   if (!(o.motion_a3 >= 0.0)) r.fail("motion_a3", "must be >= 0");
@@ -105,6 +117,12 @@ MrptRbpfSlam::Options MrptRbpfSlam::readOptions(const SlamConfig& config) {
   if (!(o.occupancy_certainty > 0.5 && o.occupancy_certainty < 1.0)) r.fail("occupancy_certainty", "must be in (0.5, 1)");
   if (!(o.range_std > 0.0)) r.fail("range_std", "must be > 0");
   if (o.map_export != "probability" && o.map_export != "trinary") r.fail("map_export", "must be probability or trinary");
+  if (!(o.map_insertion_distance >= 0.0)) r.fail("map_insertion_distance", "must be >= 0");
+  if (!(o.map_insertion_angle >= 0.0)) r.fail("map_insertion_angle", "must be >= 0");
+  if ((o.map_insertion_distance > 0.0) != (o.map_insertion_angle > 0.0)) {
+    r.fail(o.map_insertion_distance > 0.0 ? "map_insertion_angle" : "map_insertion_distance",
+           "map_insertion_distance and map_insertion_angle are both 0 (every integration) or both > 0");
+  }
   if (!config.options.use_odometry) {
     throw wheelchair_hw::ConfigError(config.source, "use_odometry",
                                      "mrpt_rbpf needs odometry (MRPT's map builder is driven by odometry actions)");
@@ -119,9 +137,10 @@ void MrptRbpfSlam::configureBackend(const SlamConfig& config) {
 
   mrpt::slam::CMetricMapBuilderRBPF::TConstructionOptions c;
   c.verbosity_level = MrptConversions::verbosity(o.verbose);
-  // Every integration is a filter step and a map update (see also debugForceInsertion).
-  c.insertionLinDistance = 0.0f;
-  c.insertionAngDistance = 0.0f;
+  // Every integration is a filter step (it always follows some motion) and, unless spaced, a map update.
+  const bool spaced = o.map_insertion_distance > 0.0;
+  c.insertionLinDistance = static_cast<float>(o.map_insertion_distance);
+  c.insertionAngDistance = o.map_insertion_angle;
   c.localizeLinDistance = 0.0f;
   c.localizeAngDistance = 0.0f;
 
@@ -171,7 +190,7 @@ void MrptRbpfSlam::configureBackend(const SlamConfig& config) {
 
   impl_ = std::make_unique<Impl>();
   impl_->builder = std::make_unique<mrpt::slam::CMetricMapBuilderRBPF>(c);
-  impl_->builder->options.debugForceInsertion = true;
+  impl_->builder->options.debugForceInsertion = !spaced;
   impl_->builder->setVerbosityLevel(c.verbosity_level);
   impl_->builder->mapPDF.setVerbosityLevel(c.verbosity_level);
 
@@ -197,19 +216,22 @@ Pose2D MrptRbpfSlam::integrate(const PointCloud& cloud, const Pose2D& predicted,
     // Every particle starts at the predicted pose; the first cloud only
     // builds the maps (a filter step against empty maps would just scatter
     // the particles).
-    const mrpt::poses::CPosePDFGaussian start(MrptConversions::toMrpt(predicted));
+    s.anchor = Pose2D(predicted.x, predicted.y, 0.0);
+    const mrpt::poses::CPosePDFGaussian start(MrptConversions::toMrpt(s.anchor.inverse() * predicted));
     s.builder->initialize(mrpt::maps::CSimpleMap(), &start);
     s.builder->mapPDF.insertObservation(frame);
+    ++s.map_updates;
   } else {
     mrpt::obs::CActionCollection action =
         MrptConversions::toOdometryAction(s.last_odometry.between(odometry), stamp, s.motion);
     s.builder->processActionObservation(action, frame);
+    if (s.builder->m_statsLastIteration.observationsInserted) ++s.map_updates;
   }
   ++s.steps;
   s.started = true;
   s.last_odometry = odometry;
   s.last_stamp = stamp;
-  return MrptConversions::fromMrpt(s.builder->getCurrentPoseEstimation()->getMeanVal());
+  return s.toMap(MrptConversions::fromMrpt(s.builder->getCurrentPoseEstimation()->getMeanVal()));
 }
 
 std::vector<Pose2D> MrptRbpfSlam::revisedKeyframes() const {
@@ -221,7 +243,7 @@ std::vector<Pose2D> MrptRbpfSlam::revisedKeyframes() const {
   // the integrations.
   const std::size_t n = std::min(out.size(), path.size());
   for (std::size_t i = 0; i < n; ++i) {
-    out[out.size() - n + i] = MrptConversions::fromMrpt(path[path.size() - n + i]);
+    out[out.size() - n + i] = impl_->toMap(MrptConversions::fromMrpt(path[path.size() - n + i]));
   }
   return out;
 }
@@ -231,14 +253,16 @@ OccupancyGrid MrptRbpfSlam::map() const {
   const auto& best = impl_->builder->mapPDF.m_particles[impl_->best()];
   const auto grid = best.d->mapTillNow.mapByClass<mrpt::maps::COccupancyGridMap2D>();
   if (!grid) return OccupancyGrid();
-  return MrptConversions::toOccupancyGrid(*grid, rbpf_options_.map_export == "trinary"
-                                                     ? MrptConversions::Export::kTrinary
-                                                     : MrptConversions::Export::kProbability);
+  return MrptConversions::toOccupancyGrid(*grid,
+                                          rbpf_options_.map_export == "trinary" ? MrptConversions::Export::kTrinary
+                                                                                : MrptConversions::Export::kProbability,
+                                          impl_->anchor.x, impl_->anchor.y);
 }
 
 MrptRbpfSlam::Stats MrptRbpfSlam::stats() const {
   Stats st;
   st.steps = impl_->steps;
+  st.map_updates = impl_->map_updates;
   return st;
 }
 
@@ -250,7 +274,7 @@ std::vector<std::pair<Pose2D, double>> MrptRbpfSlam::particles() const {
   const double top = parts[impl_->best()].log_w;
   double sum = 0.0;
   for (const auto& p : parts) {
-    const Pose2D pose = p.d->robotPath.empty() ? Pose2D() : MrptConversions::fromMrpt(p.d->robotPath.back());
+    const Pose2D pose = impl_->toMap(p.d->robotPath.empty() ? Pose2D() : MrptConversions::fromMrpt(p.d->robotPath.back()));
     const double w = std::exp(p.log_w - top);
     out.emplace_back(pose, w);
     sum += w;

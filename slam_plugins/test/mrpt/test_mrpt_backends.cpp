@@ -80,9 +80,9 @@ struct RunResult {
 
 class Feeder : public wheelchair_sim::CircuitRunner::Listener {
  public:
-  explicit Feeder(SlamBackend& slam) : slam_(slam) {}
+  Feeder(SlamBackend& slam, const Pose2D& odometry_origin) : slam_(slam), origin_(odometry_origin) {}
   void onScan(const wheelchair_sim::Simulation& sim, const wheelchair_hw::Scan& scan) override {
-    if (slam_.addScan(scan, sim.odometry())) integrated.push_back(scan.stamp);
+    if (slam_.addScan(scan, origin_ * sim.odometry())) integrated.push_back(scan.stamp);
     truth[scan.stamp] = sim.groundTruth();
     online[scan.stamp] = slam_.pose();
     ++scans;
@@ -93,9 +93,13 @@ class Feeder : public wheelchair_sim::CircuitRunner::Listener {
 
  private:
   SlamBackend& slam_;
+  Pose2D origin_;
 };
 
-RunResult run(SlamBackend& slam, const SlamConfig& config, uint64_t seed = 1, const std::string& sensors = "") {
+// `odometry_origin`: where the odometry frame's origin sits in the frame it
+// reports in (a chair whose odometry does not start at zero).
+RunResult run(SlamBackend& slam, const SlamConfig& config, uint64_t seed = 1, const std::string& sensors = "",
+              const Pose2D& odometry_origin = Pose2D()) {
   wheelchair_sim::SimulationSetup::Options so;
   so.sensors = sensors;
   so.world = "small_room";
@@ -106,7 +110,7 @@ RunResult run(SlamBackend& slam, const SlamConfig& config, uint64_t seed = 1, co
   ::testing::internal::CaptureStdout();
   ::testing::internal::CaptureStderr();
   slam.configure(config);
-  Feeder feeder(slam);
+  Feeder feeder(slam, odometry_origin);
   wheelchair_sim::CircuitRunner::run(setup.simulation(), *setup.circuit(), &feeder);
   RunResult r;
   r.trajectory = slam.trajectory();
@@ -114,9 +118,9 @@ RunResult run(SlamBackend& slam, const SlamConfig& config, uint64_t seed = 1, co
   r.console = ::testing::internal::GetCapturedStdout();
   r.console += ::testing::internal::GetCapturedStderr();
   // Odometry, and so the SLAM map frame, starts at zero at the start pose.
-  const Pose2D start_inverse = setup.start().inverse();
+  const Pose2D start_inverse = odometry_origin * setup.start().inverse();
   for (auto& t : feeder.truth) t.second = start_inverse * t.second;
-  r.start = setup.start();
+  r.start = start_inverse.inverse();
   r.scans = feeder.scans;
   double sum = 0.0, online_sum = 0.0, keyframe_sum = 0.0;
   std::size_t n = 0, keyframes = 0;
@@ -139,7 +143,7 @@ RunResult run(SlamBackend& slam, const SlamConfig& config, uint64_t seed = 1, co
   r.online_ate_mean = n ? online_sum / n : 1e9;
   r.keyframe_ate_mean = keyframes ? keyframe_sum / keyframes : 1e9;
   const Pose2D truth = start_inverse * setup.simulation().groundTruth();
-  const Pose2D& odom = setup.simulation().odometry();
+  const Pose2D odom = odometry_origin * setup.simulation().odometry();
   r.odometry_error = std::hypot(truth.x - odom.x, truth.y - odom.y);
   r.world = setup.world();
   r.cost = slam.cost();
@@ -330,6 +334,15 @@ TEST(MrptBackends, ConfigErrorsNameTheKey) {
   c = config("mrpt_rbpf");
   c.params["particels"] = 10;
   expectConfigError<MrptRbpfSlam>(c, "mrpt_rbpf.particels");
+  c = config("mrpt_rbpf");
+  c.params["map_insertion_angle"] = 0.0;  // with the distance's default of 2 m
+  expectConfigError<MrptRbpfSlam>(c, "mrpt_rbpf.map_insertion_angle");
+  c = config("mrpt_rbpf");
+  c.params["map_insertion_angle"] = -0.5;
+  expectConfigError<MrptRbpfSlam>(c, "mrpt_rbpf.map_insertion_angle");
+  c = config("mrpt_rbpf");
+  c.params["icp_map"] = "grid";  // MRPT's LM ICP (the default) cannot align to a grid
+  expectConfigError<MrptRbpfSlam>(c, "mrpt_rbpf.icp_algorithm");
 
   c = config("mrpt_rbpf");
   c.params["proposal"] = "optimal";
@@ -415,6 +428,9 @@ TEST(MrptRbpfSlam, TracksTheSmallRoomCircuitWithOnePosePerScan) {
   EXPECT_LT(r.heading_max, 0.15);
   EXPECT_GT(r.cost.integrations, 20u);
   EXPECT_EQ(slam.stats().steps, r.cost.integrations);
+  // The maps are updated every 2 m or 30 deg, the filter steps at every integration.
+  EXPECT_GT(slam.stats().map_updates, 5u);
+  EXPECT_LT(slam.stats().map_updates, r.cost.integrations * 3 / 4);
   // The revised trajectory: one pose per scan, hung off the best particle's path.
   EXPECT_EQ(r.trajectory.size(), r.scans);
   EXPECT_EQ(slam.particles().size(), 10u);
@@ -429,6 +445,58 @@ TEST(MrptRbpfSlam, TracksTheSmallRoomCircuitWithOnePosePerScan) {
             << ", at integrations " << r.keyframe_ate_mean << "), max " << r.ate_max << " m, heading max " << r.heading_max << " rad; odometry end error "
             << r.odometry_error << " m; " << r.cost.integrations << " integrations; " << r.cost.scans << " scans in "
             << r.cost.total_s << " s\n";
+}
+
+// The wrapper's first settings: ICP against each particle's grid, and a map
+// update at every integration (map_insertion_* 0, MRPT's own distances bypassed).
+TEST(MrptRbpfSlam, GridIcpWithAMapUpdateAtEveryIntegrationTracksTheSmallRoom) {
+  MrptRbpfSlam slam;
+  SlamConfig c = config("mrpt_rbpf");
+  c.options.particles = 10;
+  c.params["icp_map"] = "grid";
+  c.params["icp_algorithm"] = "classic";
+  c.params["icp_threshold_dist"] = 0.3;
+  c.params["icp_threshold_ang"] = 0.0;
+  c.params["icp_max_iterations"] = 80;
+  c.params["icp_alfa"] = 0.8;
+  c.params["icp_smallest_threshold_dist"] = 0.05;
+  c.params["icp_min_quality"] = 0.7;
+  c.params["resampling"] = "systematic";
+  c.params["map_insertion_distance"] = 0.0;
+  c.params["map_insertion_angle"] = 0.0;
+  const RunResult r = run(slam, c);
+  EXPECT_EQ(slam.stats().steps, r.cost.integrations);
+  EXPECT_EQ(slam.stats().map_updates, r.cost.integrations);
+  EXPECT_LT(r.ate_mean, 0.15) << "max " << r.ate_max;
+  EXPECT_LT(r.ate_max, 0.4);
+  EXPECT_GT(wallRecall(r.map, r.world->referenceMap(), r.start, 0.15), 0.8);
+  std::cout << "mrpt_rbpf small_room, grid ICP, a map update per integration: ATE mean " << r.ate_mean
+            << " m, max " << r.ate_max << " m\n";
+}
+
+// Odometry that reports 600 m from its origin (as the MIT CSAIL bag's does):
+// the particles' grids cover the building, not the way from the origin to it,
+// and the run is the one near the origin, shifted.
+TEST(MrptRbpfSlam, OdometryFarFromItsOriginKeepsTheGridsSmall) {
+  SlamConfig c = config("mrpt_rbpf");
+  c.options.particles = 5;
+  MrptRbpfSlam near_origin, far_away;
+  const RunResult a = run(near_origin, c);
+  const Pose2D origin(600.0, -40.0, 0.0);
+  const RunResult b = run(far_away, c, 1, "", origin);
+  EXPECT_EQ(b.cost.memory_bytes, a.cost.memory_bytes);
+  EXPECT_LT(b.map.width() * b.map.resolution(), 60.0);
+  EXPECT_EQ(b.map.width(), a.map.width());
+  EXPECT_NEAR(b.map.originX(), a.map.originX() + origin.x, 1e-6);
+  EXPECT_NEAR(b.map.originY(), a.map.originY() + origin.y, 1e-6);
+  ASSERT_EQ(b.trajectory.size(), a.trajectory.size());
+  for (std::size_t i = 0; i < a.trajectory.size(); ++i) {
+    ASSERT_NEAR(b.trajectory[i].pose.x, a.trajectory[i].pose.x + origin.x, 1e-6) << i;
+    ASSERT_NEAR(b.trajectory[i].pose.y, a.trajectory[i].pose.y + origin.y, 1e-6) << i;
+  }
+  EXPECT_NEAR(b.ate_mean, a.ate_mean, 1e-6);
+  EXPECT_NEAR(far_away.pose().x, near_origin.pose().x + origin.x, 1e-6);
+  EXPECT_NEAR(far_away.particles()[0].first.x, near_origin.particles()[0].first.x + origin.x, 1e-6);
 }
 
 TEST(MrptRbpfSlam, IsDeterministicForASeed) {
