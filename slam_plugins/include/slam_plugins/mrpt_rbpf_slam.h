@@ -48,7 +48,8 @@ class MrptRbpfSlam : public SlamBackendBase {
     double pow_factor = 1.0;              // exponent on the observation likelihood, (0, 1]
     double max_loglikelihood_range = 15.0;  // log-weights are clipped to this range below the best
     double icp_min_quality = 0.8;         // icp: ICP goodness MRPT treats as a good match (ICPGlobalAlign_MinQuality)
-    std::string icp_map = "points";       // icp: align to a points map each particle also keeps (points), or to its grid
+    std::string icp_map = "points";       // icp: align to a points map each particle keeps (points), or to its grid
+    double point_spacing = 0.02;          // icp_map points: m between the points a scan adds to that map
     // icp_* keys, for the icp proposal. The defaults here, with icp_map points,
     // resampling multinomial, icp_min_quality 0.8 and the map updates spaced
     // out (below), are the settings of MRPT's own example for the Intel lab

@@ -52,8 +52,8 @@ MrptRbpfSlam::~MrptRbpfSlam() = default;
 MrptRbpfSlam::Options MrptRbpfSlam::readOptions(const SlamConfig& config) {
   const ConfigReader r = config.backendReader();
   r.allowOnly({"proposal", "resampling", "resampling_threshold", "optimal_max_samples", "pow_factor",
-               "max_loglikelihood_range", "icp_min_quality", "icp_map", "icp_algorithm", "icp_max_iterations",
-               "icp_threshold_dist", "icp_threshold_ang", "icp_alfa", "icp_smallest_threshold_dist",
+               "max_loglikelihood_range", "icp_min_quality", "icp_map", "point_spacing", "icp_algorithm",
+               "icp_max_iterations", "icp_threshold_dist", "icp_threshold_ang", "icp_alfa", "icp_smallest_threshold_dist",
                "icp_only_unique_robust", "icp_decimation", "motion_a1", "motion_a2", "motion_a3", "motion_a4",
                "motion_min_std_xy", "motion_min_std_phi", "lf_sigma", "lf_decimation", "lf_max_distance", "lf_z_hit",
                "lf_z_random", "lf_cache", "occupancy_certainty", "range_std", "map_export", "map_insertion_distance",
@@ -67,6 +67,7 @@ MrptRbpfSlam::Options MrptRbpfSlam::readOptions(const SlamConfig& config) {
   o.max_loglikelihood_range = r.number("max_loglikelihood_range", o.max_loglikelihood_range);
   o.icp_min_quality = r.number("icp_min_quality", o.icp_min_quality);
   o.icp_map = r.text("icp_map", o.icp_map);
+  o.point_spacing = r.number("point_spacing", o.point_spacing);
   o.icp = MrptIcpOptions::read(r, o.icp);
   o.motion_a1 = r.number("motion_a1", o.motion_a1);
   o.motion_a2 = r.number("motion_a2", o.motion_a2);
@@ -100,6 +101,7 @@ MrptRbpfSlam::Options MrptRbpfSlam::readOptions(const SlamConfig& config) {
   if (!(o.max_loglikelihood_range > 0.0)) r.fail("max_loglikelihood_range", "must be > 0");
   if (!(o.icp_min_quality >= 0.0 && o.icp_min_quality <= 1.0)) r.fail("icp_min_quality", "must be in [0, 1]");
   if (o.icp_map != "grid" && o.icp_map != "points") r.fail("icp_map", "must be grid or points");
+  if (!(o.point_spacing >= 0.0 && o.point_spacing <= 1.0)) r.fail("point_spacing", "must be in [0, 1] m");
   if (o.icp_map == "grid" && o.icp.algorithm == "levenberg_marquardt") {
     r.fail("icp_algorithm", "levenberg_marquardt needs icp_map: points (MRPT's LM ICP aligns two point maps)");
   }
@@ -182,7 +184,7 @@ void MrptRbpfSlam::configureBackend(const SlamConfig& config) {
   c.mapsInitializers.push_back(grid);
   if (o.proposal == "icp" && o.icp_map == "points") {
     mrpt::maps::CSimplePointsMap::TMapDefinition points;
-    points.insertionOpts.minDistBetweenLaserPoints = 0.02f;
+    points.insertionOpts.minDistBetweenLaserPoints = static_cast<float>(o.point_spacing);
     points.insertionOpts.isPlanarMap = true;
     points.genericMapParams.enableObservationLikelihood = false;  // weights from the grid alone
     c.mapsInitializers.push_back(points);
@@ -274,7 +276,8 @@ std::vector<std::pair<Pose2D, double>> MrptRbpfSlam::particles() const {
   const double top = parts[impl_->best()].log_w;
   double sum = 0.0;
   for (const auto& p : parts) {
-    const Pose2D pose = impl_->toMap(p.d->robotPath.empty() ? Pose2D() : MrptConversions::fromMrpt(p.d->robotPath.back()));
+    const Pose2D local = p.d->robotPath.empty() ? Pose2D() : MrptConversions::fromMrpt(p.d->robotPath.back());
+    const Pose2D pose = impl_->toMap(local);
     const double w = std::exp(p.log_w - top);
     out.emplace_back(pose, w);
     sum += w;

@@ -338,6 +338,9 @@ TEST(MrptBackends, ConfigErrorsNameTheKey) {
   c.params["map_insertion_angle"] = 0.0;  // with the distance's default of 2 m
   expectConfigError<MrptRbpfSlam>(c, "mrpt_rbpf.map_insertion_angle");
   c = config("mrpt_rbpf");
+  c.params["point_spacing"] = -0.01;
+  expectConfigError<MrptRbpfSlam>(c, "mrpt_rbpf.point_spacing");
+  c = config("mrpt_rbpf");
   c.params["map_insertion_angle"] = -0.5;
   expectConfigError<MrptRbpfSlam>(c, "mrpt_rbpf.map_insertion_angle");
   c = config("mrpt_rbpf");
