@@ -58,7 +58,7 @@ endif()
 # --- OMPL global planner and the Navigator on it. OMPL's pkg-config flags carry -std=c++14, which would
 # override C++17: its CMake config gives only include dirs and libraries. ---
 find_package(ompl REQUIRED)
-add_library(wheelchair_nav_ompl src/ompl/ompl_planner.cpp src/ompl/navigator.cpp src/ompl/explorer.cpp)
+add_library(wheelchair_nav_ompl src/ompl/ompl_planner.cpp src/ompl/navigator.cpp src/ompl/explorer.cpp src/view_gain.cpp)
 target_include_directories(wheelchair_nav_ompl SYSTEM PUBLIC ${OMPL_INCLUDE_DIRS})
 target_link_libraries(wheelchair_nav_ompl wheelchair_nav_core ${OMPL_LIBRARIES})
 # Random start/goal pairs in a world (default Intel): every planner's share solved and times.
@@ -75,6 +75,8 @@ if(CATKIN_ENABLE_TESTING)
   target_link_libraries(test_ompl_planner wheelchair_nav_ompl gtest_main)
   catkin_add_gtest(test_explorer test/test_explorer.cpp)
   target_link_libraries(test_explorer wheelchair_nav_ompl gtest_main)
+  catkin_add_gtest(test_view_gain test/test_view_gain.cpp)
+  target_link_libraries(test_view_gain wheelchair_nav_ompl gtest_main)
   catkin_add_gtest(test_navigator test/test_navigator.cpp)
   target_include_directories(test_navigator PRIVATE ${wheelchair_sim_INCLUDE_DIRS})
   target_link_libraries(test_navigator wheelchair_nav_ompl wheelchair_sim_core gtest_main)

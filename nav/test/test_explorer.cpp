@@ -77,6 +77,35 @@ TEST_F(ExplorerInCorridor, AnAbortedGoalIsBlacklistedAndTheOtherFrontierFollows)
   EXPECT_EQ(d.reason, "no frontier with a reachable goal left (2: 1.90 m at (-0.02, 1.00), 1.90 m at (6.03, 1.00))");
 }
 
+TEST_F(ExplorerInCorridor, WithTheViewGainTheFrontierThatShowsMoreWinsAndIsKept) {
+  // A wall 0.5 m beyond the west end: that frontier opens onto a pocket of
+  // 0.9 m2, the east one onto the 2 m2 the map holds beyond it.
+  OccupancyGrid walled = map;
+  for (int y = 0; y < 40; ++y) walled.set(10, y, OccupancyGrid::kOccupied);
+  const Costmap walled_costmap(walled, Costmap::Options());
+  const Pose2D chair{2.0, 1.0, 0.0};
+  // explore_lite's choice: the nearer of two frontiers of one size.
+  Explorer nearest;
+  Explorer::Decision d = nearest.update(walled, walled_costmap, chair, 0.0, Navigator::State::kIdle);
+  ASSERT_EQ(d.kind, Explorer::Decision::Kind::kNewGoal);
+  EXPECT_LT(d.goal.x, 2.0);
+  Explorer::Options o;
+  o.view_gain_scale = 0.4;
+  Explorer explorer(o);
+  d = explorer.update(walled, walled_costmap, chair, 0.0, Navigator::State::kIdle);
+  ASSERT_EQ(d.kind, Explorer::Decision::Kind::kNewGoal);
+  EXPECT_GT(d.goal.x, 4.0);
+  EXPECT_NEAR(d.goal.theta, 0.0, 0.2);  // facing what it is to see
+  // Back at the west end, where the west frontier would now cost less (the
+  // distances differ by 4.4 m instead of 2 m), the goal stays.
+  d = explorer.update(walled, walled_costmap, {0.8, 1.0, M_PI}, 5.0, Navigator::State::kFollowing);
+  EXPECT_EQ(d.kind, Explorer::Decision::Kind::kKeep);
+  d = nearest.update(walled, walled_costmap, {0.8, 1.0, M_PI}, 5.0, Navigator::State::kFollowing);
+  EXPECT_EQ(d.kind, Explorer::Decision::Kind::kKeep);  // its goal is that end already
+  o.view_gain_scale = -1.0;
+  EXPECT_THROW(Explorer{o}, std::invalid_argument);
+}
+
 // The corridor with a room above it, 2 x 1 m, open to the unknown above, and
 // joined to the corridor only by a 0.3 m gap in its wall: the room's frontier
 // is the nearest, but the chair cannot get there.

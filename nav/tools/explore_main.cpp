@@ -11,8 +11,9 @@
 //           [--recover-when-out-of-time on|off] [--keep-current-path on|off]
 //           [--shorter-lookahead on|off] [--align-when-blocked on|off] [--creep-speed V]
 //           [--frontier-distance straight|path|goal] [--reachable-goals on|off]
-//           [--max-range M] [--sensors YAML]
-//           [--potential-scale K] [--gain-scale K] [--min-frontier-size M] [--switch-margin K] [--out DIR]
+//           [--max-range M] [--sensors YAML] [--noise thesis|probabilistic|none]
+//           [--potential-scale K] [--gain-scale K] [--min-frontier-size M] [--switch-margin K]
+//           [--view-gain K] [--view-range M] [--out DIR]
 //
 // --plan-time: the OMPL planner's limit per goal plan (wall s; default 0.5);
 // --replan-time: its limit for the replans while following (default: --plan-time).
@@ -42,7 +43,12 @@
 // (it turns --reachable-goals on).
 // --reachable-goals on: goals only where the chair's centre can get to through
 // the costmap's open cells (default off).
+// --noise: the simulator's odometry noise model (default thesis; the LiDARs'
+// noise is in --sensors).
 // --potential-scale, --gain-scale, --min-frontier-size: the frontier cost, as explore_lite's.
+// --view-gain: next best view, a frontier's cost less K per m2 of unknown space
+// the chair's LiDARs would see from its goal, up to --view-range (default 6 m),
+// and a goal kept while its frontier is there (default 0.3; 0: explore_lite's choice).
 // --switch-margin: another frontier replaces the goal's only when its cost is lower by this much.
 //
 // With --out, DIR gets the SLAM map (map.yaml/.pgm, map.png), path.png (SLAM,
@@ -191,6 +197,11 @@ int main(int argc, char** argv) {
       else if (k == "--potential-scale") o.explorer.frontiers.potential_scale = wheelchair_hw::UsageError::nonNegativeNumber(k, v);
       else if (k == "--switch-margin") o.explorer.switch_margin = wheelchair_hw::UsageError::nonNegativeNumber(k, v);
       else if (k == "--gain-scale") o.explorer.frontiers.gain_scale = wheelchair_hw::UsageError::nonNegativeNumber(k, v);
+      else if (k == "--view-gain") {
+        o.explorer.view_gain_scale = wheelchair_hw::UsageError::nonNegativeNumber(k, v);
+      } else if (k == "--view-range") {
+        o.explorer.view.max_range_m = wheelchair_hw::UsageError::positiveNumber(k, v);
+      }
       else if (k == "--frontier-distance") {
         if (v != "goal" && v != "straight" && v != "path") {
           throw wheelchair_hw::UsageError("--frontier-distance: straight, path or goal");
@@ -216,7 +227,12 @@ int main(int argc, char** argv) {
       else if (k == "--max-range") o.max_range_m = wheelchair_hw::UsageError::positiveNumber(k, v);
       else if (k == "--sensors") o.sensors = v;
       else if (k == "--seed") o.seed = wheelchair_hw::UsageError::integer(k, v, 0);
-      else if (k == "--guide-fallback") {
+      else if (k == "--noise") {
+        if (v != "thesis" && v != "probabilistic" && v != "none") {
+          throw wheelchair_hw::UsageError("--noise: thesis, probabilistic or none");
+        }
+        o.noise = v;
+      } else if (k == "--guide-fallback") {
         o.navigator.planner.guide_fallback = wheelchair_hw::UsageError::onOff(k, v);
       } else if (k == "--lattice-fallback") {
         o.navigator.lattice_fallback = wheelchair_hw::UsageError::onOff(k, v);

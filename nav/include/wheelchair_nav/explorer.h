@@ -10,6 +10,7 @@
 #include "wheelchair_nav/frontier_search.h"
 #include "wheelchair_nav/grid_planner.h"
 #include "wheelchair_nav/navigator.h"
+#include "wheelchair_nav/view_gain.h"
 
 namespace wheelchair_nav {
 
@@ -46,6 +47,13 @@ class Explorer {
     // A frontier's distance in its cost is the length of that way to its goal
     // instead of the straight line to the frontier (with reachable_goals).
     bool goal_path_distance = false;
+    // Next best view: a frontier's cost also takes off this much per m2 of
+    // unknown space its goal pose shows the LiDARs (`view`), so that the goals
+    // are poses that look into what is left, a room's corners beside its door
+    // say; and a goal is kept while its frontier is there (switch_margin
+    // unused). 0: off, explore_lite's choice by frontier size alone.
+    double view_gain_scale = 0.0;
+    ViewGain::Options view;
   };
 
   struct Decision {
@@ -86,6 +94,9 @@ class Explorer {
     wheelchair_hw::Pose2D goal;
     double cost = 0.0;
   };
+  // The lowest-cost frontier with a goal, its cost less its goal's view gain.
+  Choice bestByView(const std::vector<FrontierSearch::Frontier>& frontiers, const wheelchair_hw::OccupancyGrid& map,
+                    const Costmap& costmap, const wheelchair_hw::Pose2D& robot, const std::vector<double>* reach) const;
   // A frontier's cost by the way to its goal (goal_path_distance).
   double goalCost(const FrontierSearch::Frontier& f, double way) const;
   // The lowest-cost frontier with a goal, by goalCost().
@@ -96,6 +107,7 @@ class Explorer {
   FrontierSearch search_;
   GridPlanner reach_;  // Dijkstra for reachFrom()
   FrontierBlacklist blacklist_;
+  ViewGain view_;
   bool started_ = false;
   double start_time_ = 0.0;
   double last_select_ = -1e300;

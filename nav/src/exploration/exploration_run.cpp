@@ -34,6 +34,8 @@ ExplorationRun::Options::Options() {
   // The lattice planner by a budget of states, not of wall time: the same run on any machine.
   navigator.lattice.max_expansions = 60000;
   navigator.lattice.time_limit_s = 10.0;
+  // Goals chosen by what they show of the unknown (docs/nav_results.md, sixteenth session).
+  explorer.view_gain_scale = 0.3;
 }
 
 std::vector<uint8_t> ExplorationRun::coverageCells(const OccupancyGrid& world, const std::vector<uint8_t>& reachable,
@@ -103,7 +105,9 @@ ExplorationRun::Result ExplorationRun::run() const {
   r.connected_free_m2 = static_cast<double>(connected.area_cells) * cell_m2;
 
   Navigator navigator(o.navigator);
-  Explorer explorer(o.explorer);
+  Explorer::Options explorer_options = o.explorer;
+  if (explorer_options.view.sensors.empty()) explorer_options.view.sensors = sim.sensors();
+  Explorer explorer(explorer_options);
   std::unique_ptr<Costmap> costmap;
   OccupancyGrid map;
   std::vector<Scan> last_scans(sim.sensors().size());

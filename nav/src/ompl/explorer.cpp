@@ -26,7 +26,8 @@ GridPlanner::Options reachOptions() {
 }  // namespace
 
 Explorer::Explorer(Options options)
-    : options_(options), search_(options_.frontiers), reach_(reachOptions()), blacklist_(options_.blacklist) {
+    : options_(options), search_(options_.frontiers), reach_(reachOptions()), blacklist_(options_.blacklist),
+      view_(options_.view) {
   const Options& o = options_;
   if (!(o.progress_timeout_s > 0.0)) throw std::invalid_argument("Explorer: progress_timeout_s must be > 0");
   if (!(o.progress_distance_m > 0.0)) throw std::invalid_argument("Explorer: progress_distance_m must be > 0");
@@ -36,6 +37,9 @@ Explorer::Explorer(Options options)
   if (!(o.max_backoff_m >= 0.0)) throw std::invalid_argument("Explorer: max_backoff_m must be >= 0");
   if (!(o.switch_margin >= 0.0)) throw std::invalid_argument("Explorer: switch_margin must be >= 0");
   if (o.blacklist_retries < 0) throw std::invalid_argument("Explorer: blacklist_retries must be >= 0");
+  if (!(o.view_gain_scale >= 0.0) || !std::isfinite(o.view_gain_scale)) {
+    throw std::invalid_argument("Explorer: view_gain_scale must be finite and >= 0");
+  }
 }
 
 std::vector<double> Explorer::reachFrom(const Costmap& costmap, const Pose2D& robot) const {
@@ -134,6 +138,19 @@ Explorer::Choice Explorer::bestByGoalPath(const std::vector<FrontierSearch::Fron
     if (!goalFor(*entry.second, costmap, robot, goal, &reach, &way)) continue;
     const double cost = goalCost(*entry.second, way);
     if (!best.frontier || cost < best.cost) best = {entry.second, goal, cost};
+  }
+  return best;
+}
+
+Explorer::Choice Explorer::bestByView(const std::vector<FrontierSearch::Frontier>& frontiers,
+                                      const wheelchair_hw::OccupancyGrid& map, const Costmap& costmap,
+                                      const Pose2D& robot, const std::vector<double>* reach) const {
+  Choice best;
+  for (const FrontierSearch::Frontier& f : frontiers) {
+    Pose2D goal;
+    if (!goalFor(f, costmap, robot, goal, reach)) continue;
+    const double cost = f.cost - options_.view_gain_scale * view_.unknownArea(map, goal);
+    if (!best.frontier || cost < best.cost) best = {&f, goal, cost};
   }
   return best;
 }
@@ -241,6 +258,12 @@ Explorer::Decision Explorer::update(const wheelchair_hw::OccupancyGrid& map, con
       }
       return setGoal(*best.frontier, best.goal);
     }
+  } else if (options_.view_gain_scale > 0.0) {
+    // Committed: the goal stays while its frontier is there (a view's gain
+    // shrinks as the chair nears it, and re-choosing would swing between views).
+    if (has_goal_ && current_seen) return d;
+    const Choice best = bestByView(frontiers, map, costmap, pose, reach_ptr);
+    if (best.frontier) return setGoal(*best.frontier, best.goal);
   } else {
     for (const FrontierSearch::Frontier& f : frontiers) {
       if (has_goal_ && current_seen && (isCurrent(f) || f.cost > current_cost - options_.switch_margin)) return d;
