@@ -6,6 +6,7 @@
   <arg name="planner" default="ompl"/>              <!-- ompl | grid -->
   <arg name="explore" default="false"/>
   <arg name="explore_time_limit" default="0"/>      <!-- s; 0: until no frontier is left -->
+  <arg name="explore_view_gain" default="0.3"/>     <!-- per m2 of unknown space a goal shows; 0: explore_lite's choice -->
   <arg name="scan_topics" default="[laser/scan]"/>
   <arg name="manager" default="nav_manager"/>
   <arg name="start_manager" default="true"/>        <!-- false: load into an existing manager -->
@@ -21,6 +22,8 @@
   <node if="$(arg explore)" pkg="nodelet" type="nodelet" name="explore" args="load wheelchair_nav/Explore $(arg manager)"
         output="screen">
     <param name="time_limit" value="$(arg explore_time_limit)"/>
+    <param name="view_gain_scale" value="$(arg explore_view_gain)"/>
+    <rosparam param="scan_topics" subst_value="true">$(arg scan_topics)</rosparam>
     <remap from="move_base" to="$(arg name)"/>
   </node>
 </launch>

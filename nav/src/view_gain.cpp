@@ -64,4 +64,12 @@ double ViewGain::unknownArea(const OccupancyGrid& map, const Pose2D& pose) const
   return static_cast<double>(unknown) * res * res;
 }
 
+wheelchair_hw::SensorMount ViewGain::sensorOf(const wheelchair_hw::Scan& scan) {
+  wheelchair_hw::SensorMount m = scan.mount;
+  if (scan.ranges.empty() || m.fullCircle()) return m;
+  const double middle = scan.angle_min + 0.5 * scan.angle_increment * static_cast<double>(scan.ranges.size() - 1);
+  m.yaw = wheelchair_hw::normalizeAngle(m.yaw + middle);
+  return m;
+}
+
 }  // namespace wheelchair_nav

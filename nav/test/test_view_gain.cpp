@@ -65,6 +65,32 @@ TEST(ViewGain, AFrontLidarDoesNotSeeBehindTheChair) {
   EXPECT_NEAR(ViewGain(o).unknownArea(map, {2.0, 0.0, 0.0}), gain.unknownArea(map, {2.0, 0.0, M_PI}), 1e-9);
 }
 
+TEST(ViewGain, AScanGivesItsSensorCentredOnTheMiddleBeam) {
+  wheelchair_hw::Scan scan;
+  scan.mount.x = 0.5;
+  scan.mount.yaw = 0.2;  // the mount (tf)
+  scan.mount.fov = M_PI / 2;
+  // Beams from 0 to 90 degrees of the mount: the view looks 45 degrees to its left.
+  scan.angle_min = 0.0;
+  scan.angle_increment = (M_PI / 2) / 90;
+  scan.ranges.assign(91, 1.0f);
+  wheelchair_hw::SensorMount m = ViewGain::sensorOf(scan);
+  EXPECT_NEAR(m.yaw, 0.2 + M_PI / 4, 1e-9);
+  EXPECT_DOUBLE_EQ(m.x, 0.5);
+  EXPECT_DOUBLE_EQ(m.fov, M_PI / 2);
+  // Clockwise beams from 90 to 0 degrees: the same view.
+  scan.angle_min = M_PI / 2;
+  scan.angle_increment = -scan.angle_increment;
+  EXPECT_NEAR(ViewGain::sensorOf(scan).yaw, 0.2 + M_PI / 4, 1e-9);
+  // A symmetric scan keeps the mount's yaw, and a full circle keeps it too.
+  scan.angle_min = -M_PI / 4;
+  scan.angle_increment = -scan.angle_increment;
+  EXPECT_NEAR(ViewGain::sensorOf(scan).yaw, 0.2, 1e-9);
+  scan.mount.fov = 2 * M_PI;
+  scan.angle_min = 1.0;
+  EXPECT_DOUBLE_EQ(ViewGain::sensorOf(scan).yaw, 0.2);
+}
+
 TEST(ViewGain, BadOptionsAreNamed) {
   ViewGain::Options o;
   o.max_range_m = 0.0;

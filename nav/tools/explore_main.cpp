@@ -78,6 +78,7 @@
 #include "wheelchair_hw/tum_file.h"
 #include "wheelchair_hw/usage_error.h"
 #include "wheelchair_nav/exploration_run.h"
+#include "wheelchair_sim/odometry_noise.h"
 
 namespace {
 
@@ -228,8 +229,10 @@ int main(int argc, char** argv) {
       else if (k == "--sensors") o.sensors = v;
       else if (k == "--seed") o.seed = wheelchair_hw::UsageError::integer(k, v, 0);
       else if (k == "--noise") {
-        if (v != "thesis" && v != "probabilistic" && v != "none") {
-          throw wheelchair_hw::UsageError("--noise: thesis, probabilistic or none");
+        try {
+          wheelchair_sim::OdometryNoise::create(v);  // the simulator's own list of models
+        } catch (const std::invalid_argument& e) {
+          throw wheelchair_hw::UsageError("--noise: " + std::string(e.what()));
         }
         o.noise = v;
       } else if (k == "--guide-fallback") {

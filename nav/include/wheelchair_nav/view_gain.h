@@ -5,6 +5,7 @@
 
 #include "wheelchair_hw/occupancy_grid.h"
 #include "wheelchair_hw/pose2d.h"
+#include "wheelchair_hw/scan.h"
 #include "wheelchair_hw/sensor_mount.h"
 
 namespace wheelchair_nav {
@@ -30,6 +31,11 @@ class ViewGain {
   double unknownArea(const wheelchair_hw::OccupancyGrid& map, const wheelchair_hw::Pose2D& pose) const;
 
   const Options& options() const { return options_; }
+
+  // The sensor of a scan as this counts it: the scan's mount turned so that
+  // its field of view is centred on the scan's middle beam (a LaserScan's
+  // angles need not be symmetric, nor counter-clockwise).
+  static wheelchair_hw::SensorMount sensorOf(const wheelchair_hw::Scan& scan);
 
  private:
   Options options_;

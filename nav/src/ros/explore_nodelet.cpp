@@ -12,13 +12,19 @@
 //             ~switch_margin (0: the best frontier always wins), ~blacklist_retries (2: when every
 //             frontier left is blacklisted, clear the blacklist and try again, this many times),
 //             ~reachable_goals (only goals the chair's centre can reach through the costmap),
-//             ~goal_path_distance (a frontier's distance is that way to its goal); both false
+//             ~goal_path_distance (a frontier's distance is that way to its goal); both false;
+//             ~view_gain_scale (0: explore_lite's choice; > 0: next best view, a frontier's cost
+//             less this per m2 of unknown space the LiDARs would see from its goal, the goal
+//             kept while its frontier is there), ~view_range (6 m), ~scan_topics ([scan]: with
+//             the view gain, each topic's first scan and tf give a LiDAR's mount and field of
+//             view; exploring starts once every topic has one)
 #include <actionlib/client/simple_action_client.h>
 #include <move_base_msgs/MoveBaseAction.h>
 #include <nav_msgs/OccupancyGrid.h>
 #include <nodelet/nodelet.h>
 #include <pluginlib/class_list_macros.hpp>
 #include <ros/ros.h>
+#include <sensor_msgs/LaserScan.h>
 #include <std_msgs/String.h>
 #include <tf2_ros/buffer.h>
 #include <tf2_ros/transform_listener.h>
@@ -26,6 +32,7 @@
 #include <memory>
 #include <mutex>
 #include <string>
+#include <vector>
 
 #include "wheelchair_hw/ros_conversions.h"
 #include "wheelchair_nav/costmap.h"
@@ -44,13 +51,21 @@ class ExploreNodelet : public nodelet::Nodelet {
 
   void onInit() override;
   void onMap(const nav_msgs::OccupancyGrid::ConstPtr& msg);
+  void onScan(std::size_t topic, const sensor_msgs::LaserScan::ConstPtr& msg);
+  // With the view gain: true once every scan topic has given its LiDAR (and the explorer has them).
+  bool haveSensors();
   void onTimer(const ros::TimerEvent&);
   bool lookupPose(Pose2D& pose);
   Navigator::State goalState();
   void publishStatus(const std::string& text);
 
   std::mutex mutex_;
+  Explorer::Options options_;
   std::unique_ptr<Explorer> explorer_;
+  std::vector<std::string> scan_topics_;
+  std::vector<ros::Subscriber> scan_subs_;
+  std::vector<sensor_msgs::LaserScan::ConstPtr> first_scans_;  // per topic
+  bool sensors_set_ = true;  // false while the view gain waits for the LiDARs
   std::unique_ptr<Costmap> costmap_;
   wheelchair_hw::OccupancyGrid map_;
   bool has_map_ = false;
@@ -80,17 +95,32 @@ void ExploreNodelet::onInit() {
   o.blacklist_retries = pnh.param("blacklist_retries", o.blacklist_retries);
   o.reachable_goals = pnh.param("reachable_goals", o.reachable_goals);
   o.goal_path_distance = pnh.param("goal_path_distance", o.goal_path_distance);
+  o.view_gain_scale = pnh.param("view_gain_scale", o.view_gain_scale);
+  o.view.max_range_m = pnh.param("view_range", o.view.max_range_m);
+  scan_topics_ = pnh.param("scan_topics", std::vector<std::string>{"scan"});
   const double rate = pnh.param("frequency", 10.0);
   global_frame_ = pnh.param<std::string>("global_frame", global_frame_);
   base_frame_ = pnh.param<std::string>("base_frame", base_frame_);
   try {
     if (!(rate > 0.0 && rate <= 100.0)) throw std::invalid_argument("~frequency must be in (0, 100] Hz");
     if (!(o.time_limit_s >= 0.0)) throw std::invalid_argument("~time_limit must be >= 0 s");
+    if (o.view_gain_scale > 0.0 && scan_topics_.empty()) {
+      throw std::invalid_argument("~scan_topics is empty: the view gain needs the LiDARs' scans");
+    }
     explorer_ = std::make_unique<Explorer>(o);
   } catch (const std::exception& e) {
     NODELET_ERROR("Explore: %s; not exploring", e.what());
     publishStatus(std::string("not exploring: ") + e.what());
     return;
+  }
+  options_ = o;
+  if (o.view_gain_scale > 0.0) {
+    sensors_set_ = false;
+    first_scans_.resize(scan_topics_.size());
+    for (std::size_t k = 0; k < scan_topics_.size(); ++k) {
+      scan_subs_.push_back(nh.subscribe<sensor_msgs::LaserScan>(
+          scan_topics_[k], 1, [this, k](const sensor_msgs::LaserScan::ConstPtr& msg) { onScan(k, msg); }));
+    }
   }
   map_sub_ = nh.subscribe("map", 1, &ExploreNodelet::onMap, this);
   timer_ = nh.createTimer(ros::Duration(1.0 / rate), &ExploreNodelet::onTimer, this);
@@ -124,6 +154,45 @@ void ExploreNodelet::onMap(const nav_msgs::OccupancyGrid::ConstPtr& msg) {
   }
 }
 
+void ExploreNodelet::onScan(std::size_t topic, const sensor_msgs::LaserScan::ConstPtr& msg) {
+  std::lock_guard<std::mutex> lock(mutex_);
+  if (!first_scans_[topic]) first_scans_[topic] = msg;
+}
+
+bool ExploreNodelet::haveSensors() {
+  if (sensors_set_) return true;
+  std::vector<wheelchair_hw::SensorMount> sensors;
+  for (std::size_t k = 0; k < scan_topics_.size(); ++k) {
+    const sensor_msgs::LaserScan::ConstPtr& msg = first_scans_[k];
+    if (!msg) {
+      publishStatus("exploring: waiting for a scan on " + getNodeHandle().resolveName(scan_topics_[k]) +
+                    " (its LiDAR, for the view gain)");
+      return false;
+    }
+    try {
+      // A fixed mount: the latest transform.
+      const geometry_msgs::TransformStamped t = tf_->lookupTransform(base_frame_, msg->header.frame_id, ros::Time(0));
+      const wheelchair_hw::SensorMount mount = wheelchair_hw::mountFromTransformMsg(t.transform, msg->header.frame_id);
+      sensors.push_back(ViewGain::sensorOf(wheelchair_hw::fromLaserScan(*msg, mount)));
+    } catch (const std::exception& e) {
+      first_scans_[k].reset();  // try the next one
+      publishStatus("exploring: no mount for the scans of " + getNodeHandle().resolveName(scan_topics_[k]) + " (" +
+                    e.what() + ")");
+      return false;
+    }
+  }
+  Explorer::Options o = options_;
+  o.view.sensors = sensors;
+  explorer_ = std::make_unique<Explorer>(o);
+  sensors_set_ = true;
+  scan_subs_.clear();
+  for (const wheelchair_hw::SensorMount& m : sensors) {
+    NODELET_INFO("Explore: view gain from '%s' at (%.3f, %.3f, yaw %.3f), field of view %.0f deg, %.1f m",
+                 m.name.c_str(), m.x, m.y, m.yaw, m.fov * 180.0 / M_PI, m.max_range);
+  }
+  return true;
+}
+
 bool ExploreNodelet::lookupPose(Pose2D& pose) {
   double stamp = 0.0;
   return lookupPose2D(*tf_, global_frame_, base_frame_, pose, stamp);
@@ -154,6 +223,7 @@ void ExploreNodelet::onTimer(const ros::TimerEvent&) {
     publishStatus("exploring: waiting for move_base");
     return;
   }
+  if (!haveSensors()) return;
   Pose2D pose;
   if (!lookupPose(pose)) {
     publishStatus("exploring: no pose (" + global_frame_ + " -> " + base_frame_ + " is not on tf)");
