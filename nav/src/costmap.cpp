@@ -103,8 +103,14 @@ void Costmap::Box::add(const Box& other) {
 
 Costmap::Costmap(const OccupancyGrid& map, Options options) : options_(std::move(options)) {
   checkOptions();
-  inscribed_radius_ = options_.footprint.distanceToBoundary(0.0, 0.0);
-  circumscribed_radius_ = options_.footprint.radiusAbout(0.0, 0.0);
+  std::vector<Point2D> narrowed = options_.footprint.vertices();
+  for (Point2D& p : narrowed) p.y = std::copysign(std::max(0.0, std::fabs(p.y) - options_.side_slack_m), p.y);
+  footprint_ = wheelchair_hw::Polygon(narrowed);
+  if (std::abs(footprint_.signedArea()) < 1e-12 || footprint_.distanceToBoundary(0.0, 0.0) < 1e-9) {
+    fail("option side_slack_m (" + str(options_.side_slack_m) + ") leaves the footprint no width");
+  }
+  inscribed_radius_ = footprint_.distanceToBoundary(0.0, 0.0);
+  circumscribed_radius_ = footprint_.radiusAbout(0.0, 0.0);
   checkMap(map);
   rebuild(map);
 }
@@ -126,6 +132,9 @@ void Costmap::checkOptions() const {
   if (!o.footprint.contains(0.0, 0.0) && o.footprint.distanceToBoundary(0.0, 0.0) > 1e-9) {
     fail("option footprint must contain base_link's origin (0, 0)");
   }
+  if (!(o.side_slack_m >= 0.0) || !std::isfinite(o.side_slack_m)) {
+    fail("option side_slack_m must be finite and >= 0 (got " + str(o.side_slack_m) + ")");
+  }
   if (!(o.inflation_radius >= 0.0) || !std::isfinite(o.inflation_radius)) {
     fail("option inflation_radius must be finite and >= 0 (got " + str(o.inflation_radius) + ")");
   }
@@ -146,11 +155,15 @@ void Costmap::rebuild(const OccupancyGrid& map) {
   inscribed_cells_ = inscribed_radius_ / resolution_;
   circumscribed_cells_ = circumscribed_radius_ / resolution_;
   footprint_cells_.clear();
-  for (const Point2D& p : options_.footprint.vertices()) {
+  for (const Point2D& p : footprint_.vertices()) {
     footprint_cells_.push_back({p.x / resolution_, p.y / resolution_});
   }
+  whole_cells_.clear();
+  for (const Point2D& p : options_.footprint.vertices()) whole_cells_.push_back({p.x / resolution_, p.y / resolution_});
+  whole_inscribed_cells_ = options_.footprint.distanceToBoundary(0.0, 0.0) / resolution_;
+  whole_circumscribed_cells_ = options_.footprint.radiusAbout(0.0, 0.0) / resolution_;
   const double inflation = std::max(options_.inflation_radius, inscribed_radius_);
-  const double cap = std::ceil(std::max(inflation / resolution_, circumscribed_cells_ + 1.5)) + 1.0;
+  const double cap = std::ceil(std::max(inflation / resolution_, whole_circumscribed_cells_ + 1.5)) + 1.0;
   if (cap > kMaxCapCells) {
     fail("inflation_radius and footprint span " + str(cap) + " cells at resolution " + str(resolution_) +
          " (at most " + std::to_string(kMaxCapCells) + ")");
@@ -486,9 +499,9 @@ double Costmap::obstacleDistance(int cx, int cy) const {
 double Costmap::maxObstacleDistance() const { return cap_cells_ * resolution_; }
 
 template <bool kSkipClear, typename Visit>
-bool Costmap::visitFootprint(const Pose2D& pose, Visit&& visit) const {
+bool Costmap::visitFootprint(const std::vector<Point2D>& cells, const Pose2D& pose, Visit&& visit) const {
   constexpr std::size_t kLocal = 32;
-  const std::size_t n = footprint_cells_.size();
+  const std::size_t n = cells.size();
   double local_u[kLocal], local_v[kLocal], local_x[kLocal];
   std::vector<double> heap;
   double* u = local_u;
@@ -504,7 +517,7 @@ bool Costmap::visitFootprint(const Pose2D& pose, Visit&& visit) const {
   const double pu = (pose.x - origin_x_) / resolution_, pv = (pose.y - origin_y_) / resolution_;
   double u_min = pu, u_max = pu, v_min = pv, v_max = pv;
   for (std::size_t k = 0; k < n; ++k) {
-    const Point2D& f = footprint_cells_[k];
+    const Point2D& f = cells[k];
     u[k] = pu + c * f.x - s * f.y;
     v[k] = pv + s * f.x + c * f.y;
     u_min = std::min(u_min, u[k]);
@@ -558,18 +571,27 @@ bool Costmap::visitFootprint(const Pose2D& pose, Visit&& visit) const {
 }
 
 bool Costmap::footprintInCollision(const Pose2D& pose) const {
+  return inCollision(pose, footprint_cells_, inscribed_cells_, circumscribed_cells_);
+}
+
+bool Costmap::wholeFootprintInCollision(const Pose2D& pose) const {
+  return inCollision(pose, whole_cells_, whole_inscribed_cells_, whole_circumscribed_cells_);
+}
+
+bool Costmap::inCollision(const Pose2D& pose, const std::vector<Point2D>& cells, double inscribed_cells,
+                          double circumscribed_cells) const {
   if (!finite(pose)) return true;
   int cx, cy;
   if (!worldToCell(pose.x, pose.y, cx, cy)) return true;
   // The nearest lethal cell from the pose's cell settles most poses.
   const double d = std::sqrt(static_cast<double>(sq_dist_[index(cx, cy)]));
-  if (d + kHalfDiagonal < inscribed_cells_) return true;
-  if (d > circumscribed_cells_ + kDiagonal) {
+  if (d + kHalfDiagonal < inscribed_cells) return true;
+  if (d > circumscribed_cells + kDiagonal) {
     const double pu = (pose.x - origin_x_) / resolution_, pv = (pose.y - origin_y_) / resolution_;
-    const double r = circumscribed_cells_;
+    const double r = circumscribed_cells;
     if (pu - r >= 0.0 && pv - r >= 0.0 && pu + r < width_ && pv + r < height_) return false;
   }
-  return visitFootprint<true>(pose, [this](std::size_t i) { return cost_[i] == kLethal; });
+  return visitFootprint<true>(cells, pose, [this](std::size_t i) { return cost_[i] == kLethal; });
 }
 
 uint8_t Costmap::footprintCost(const Pose2D& pose) const {

@@ -76,8 +76,8 @@ double DrivablePath::driveTime(const std::vector<Pose2D>& path, std::size_t from
   return metres / speed + radians / turn_rate;
 }
 
-bool DrivablePath::clear(const Costmap& costmap, const Pose2D& pose, double margin) {
-  if (costmap.footprintInCollision(pose)) return false;
+bool DrivablePath::clear(const Costmap& costmap, const Pose2D& pose, double margin, bool whole) {
+  if (whole ? costmap.wholeFootprintInCollision(pose) : costmap.footprintInCollision(pose)) return false;
   if (margin <= 0.0) return true;
   const double res = costmap.resolution();
   // Between cell centres: the lethal cell's centre is half a cell inside the obstacle.
@@ -87,7 +87,7 @@ bool DrivablePath::clear(const Costmap& costmap, const Pose2D& pose, double marg
     return true;
   }
   // The outline, a cell apart.
-  const std::vector<Point2D>& v = costmap.options().footprint.vertices();
+  const std::vector<Point2D>& v = whole ? costmap.options().footprint.vertices() : costmap.footprint().vertices();
   const double c = std::cos(pose.theta), s = std::sin(pose.theta);
   for (std::size_t i = 0; i < v.size(); ++i) {
     const Point2D& a = v[i];
@@ -108,7 +108,7 @@ bool DrivablePath::turnFree(const Costmap& costmap, double x, double y, double f
   if (std::fabs(turn) < 1e-12) return true;
   const int steps = std::max(1, static_cast<int>(std::ceil(std::fabs(turn) / (3.0 * M_PI / 180.0))));
   for (int s = 1; s <= steps; ++s) {
-    if (!clear(costmap, {x, y, from + turn * s / steps}, margin)) return false;
+    if (!clear(costmap, {x, y, from + turn * s / steps}, margin, true)) return false;
   }
   return true;
 }

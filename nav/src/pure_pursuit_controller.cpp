@@ -158,6 +158,8 @@ bool PurePursuitController::arcCollides(const Pose2D& pose, const VelocityComman
   const double step_len = std::max(std::fabs(v.linear) * horizon / costmap.resolution(),
                                    std::fabs(v.angular) * horizon / (3.0 * M_PI / 180.0));
   const int steps = std::max(1, static_cast<int>(std::ceil(step_len)));
+  // Turning on the spot, or nearly: the whole footprint (Costmap's side slack).
+  const bool spot = costmap.options().side_slack_m > 0.0 && std::fabs(v.linear) < 0.05 && std::fabs(v.angular) > 1e-6;
   for (int i = 1; i <= steps; ++i) {
     const double t = horizon * i / steps;
     Pose2D p;
@@ -169,6 +171,7 @@ bool PurePursuitController::arcCollides(const Pose2D& pose, const VelocityComman
       p = {pose.x + r * (std::sin(th) - std::sin(pose.theta)), pose.y - r * (std::cos(th) - std::cos(pose.theta)), th};
     }
     if (costmap.footprintInCollision(p)) return true;
+    if (spot && costmap.wholeFootprintInCollision(p)) return true;
   }
   return false;
 }

@@ -3,6 +3,7 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <stdexcept>
 
 #include "wheelchair_hw/occupancy_grid.h"
 #include "wheelchair_nav/costmap.h"
@@ -135,6 +136,40 @@ TEST(DrivablePath, DriveTimeCountsTheWayAndEveryTurn) {
   while (path[mid].x < 1.0 - 1e-9) ++mid;
   EXPECT_NEAR(DrivablePath::driveTime(path, mid, {0.9, 0.0, 0.0}, 0.5, 0.25), (0.1 + 2.0) / 0.5 + M_PI / 2 / 0.25, 1e-9);
   EXPECT_EQ(DrivablePath::driveTime(path, path.size(), path.front(), 0.5, 0.25), 0.0);
+}
+
+// A door the SLAM map shows 0.70 m wide (x 5.0..5.7) for the 0.65 m chair.
+TEST(DrivablePath, SideSlackTakesTheChairThroughANarrowDoorButNotRoundInIt) {
+  OccupancyGrid g = roomWithDoor();
+  for (int x = 114; x < 117; ++x) {
+    g.set(x, 59, OccupancyGrid::kOccupied);
+    g.set(x, 60, OccupancyGrid::kOccupied);
+  }
+  Costmap::Options slack;
+  slack.side_slack_m = 0.025;
+  const Costmap whole(g), narrowed(g, slack);
+  // 3 cm off the door's middle: the whole footprint touches the jamb's cells.
+  EXPECT_FALSE(DrivablePath::straightFree(whole, 5.38, 2.0, 5.38, 4.0));
+  EXPECT_TRUE(DrivablePath::straightFree(narrowed, 5.38, 2.0, 5.38, 4.0));
+  EXPECT_TRUE(DrivablePath::straightFree(whole, 5.35, 2.0, 5.35, 4.0));
+  // Turning with the door at its front sweeps the corners into the jambs: refused in both.
+  EXPECT_FALSE(DrivablePath::turnFree(narrowed, 5.35, 2.5, M_PI / 2, M_PI / 2 + 0.2));
+  EXPECT_FALSE(DrivablePath::turnFree(whole, 5.35, 2.5, M_PI / 2, M_PI / 2 + 0.2));
+  // Beside the wall, turning 0.2 rad takes the whole footprint's front corner
+  // into it and the narrowed one's not: the turn counts the whole one.
+  EXPECT_TRUE(DrivablePath::clear(narrowed, {2.0, 2.505, 0.2}));
+  EXPECT_FALSE(DrivablePath::clear(whole, {2.0, 2.505, 0.2}));
+  EXPECT_FALSE(DrivablePath::turnFree(narrowed, 2.0, 2.505, 0.0, 0.2));
+  // In the room the narrowed footprint turns as the whole one does.
+  EXPECT_TRUE(DrivablePath::turnFree(narrowed, 3.0, 1.5, 0.0, M_PI));
+  // The checked footprint is 5 cm narrower, no shorter.
+  EXPECT_NEAR(narrowed.inscribedRadius(), 0.3, 1e-9);
+  EXPECT_NEAR(narrowed.footprint().vertices()[0].x, whole.footprint().vertices()[0].x, 1e-12);
+  Costmap::Options bad;
+  bad.side_slack_m = 0.4;  // wider than half the chair
+  EXPECT_THROW(Costmap(g, bad), std::invalid_argument);
+  bad.side_slack_m = -0.01;
+  EXPECT_THROW(Costmap(g, bad), std::invalid_argument);
 }
 
 }  // namespace

@@ -13,7 +13,7 @@
 //           [--frontier-distance straight|path|goal] [--reachable-goals on|off]
 //           [--max-range M] [--sensors YAML] [--noise thesis|probabilistic|none]
 //           [--potential-scale K] [--gain-scale K] [--min-frontier-size M] [--switch-margin K]
-//           [--view-gain K] [--view-range M] [--out DIR]
+//           [--view-gain K] [--view-range M] [--side-slack M] [--out DIR]
 //
 // --plan-time: the OMPL planner's limit per goal plan (wall s; default 0.5);
 // --replan-time: its limit for the replans while following (default: --plan-time).
@@ -49,6 +49,8 @@
 // --view-gain: next best view, a frontier's cost less K per m2 of unknown space
 // the chair's LiDARs would see from its goal, up to --view-range (default 6 m),
 // and a goal kept while its frontier is there (default 0.3; 0: explore_lite's choice).
+// --side-slack: the costmap footprint's sides moved in by M for driving (turns
+// on the spot keep the whole footprint; Costmap::Options::side_slack_m).
 // --switch-margin: another frontier replaces the goal's only when its cost is lower by this much.
 //
 // With --out, DIR gets the SLAM map (map.yaml/.pgm, map.png), path.png (SLAM,
@@ -197,6 +199,7 @@ int main(int argc, char** argv) {
       else if (k == "--replan-time") o.navigator.replan_time_limit_s = wheelchair_hw::UsageError::positiveNumber(k, v);
       else if (k == "--potential-scale") o.explorer.frontiers.potential_scale = wheelchair_hw::UsageError::nonNegativeNumber(k, v);
       else if (k == "--switch-margin") o.explorer.switch_margin = wheelchair_hw::UsageError::nonNegativeNumber(k, v);
+      else if (k == "--side-slack") o.costmap.side_slack_m = wheelchair_hw::UsageError::nonNegativeNumber(k, v);
       else if (k == "--gain-scale") o.explorer.frontiers.gain_scale = wheelchair_hw::UsageError::nonNegativeNumber(k, v);
       else if (k == "--view-gain") {
         o.explorer.view_gain_scale = wheelchair_hw::UsageError::nonNegativeNumber(k, v);

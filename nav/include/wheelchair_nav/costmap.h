@@ -44,6 +44,12 @@ class Costmap {
     // Costs decay out to this distance from a lethal cell (m). Cells within the
     // inscribed radius are always 253, even when this is smaller.
     double inflation_radius = 0.55;
+    // The footprint's sides move in by this much (m) for the collision checks
+    // and costs: a cell counts when the footprint touches it, and a SLAM map's
+    // range noise thickens walls, so a door shows a cell or two narrower than
+    // it is. Turns on the spot keep the whole footprint (wholeFootprintInCollision:
+    // DrivablePath::turnFree, the controller's turns) (0: none).
+    double side_slack_m = 0.0;
     // k in 252 * exp(-k * (d - inscribed_radius)) (1/m).
     double cost_scaling_factor = 3.0;
     // Scan returns farther than this from their sensor are not marked (m).
@@ -97,6 +103,8 @@ class Costmap {
   double originX() const { return origin_x_; }
   double originY() const { return origin_y_; }
   const Options& options() const { return options_; }
+  // The footprint the checks use: options().footprint, its sides moved in by side_slack_m.
+  const wheelchair_hw::Polygon& footprint() const { return footprint_; }
   double inscribedRadius() const { return inscribed_radius_; }
   double circumscribedRadius() const { return circumscribed_radius_; }
 
@@ -130,6 +138,9 @@ class Costmap {
   // collision when one of them is lethal or off the map, or the pose is not
   // finite. Fast: most poses are settled by the distance field alone.
   bool footprintInCollision(const wheelchair_hw::Pose2D& pose) const;
+  // The same with options().footprint, no side slack: for turns on the spot,
+  // where the corners sweep out (DrivablePath::turnFree).
+  bool wholeFootprintInCollision(const wheelchair_hw::Pose2D& pose) const;
   // Highest cost under the footprint: 254 when in collision (as above), else
   // 255 when a covered cell is unknown, else the highest cost 0..253.
   uint8_t footprintCost(const wheelchair_hw::Pose2D& pose) const;
@@ -157,9 +168,18 @@ class Costmap {
   // outline edges and rows that the distance field shows hold no lethal cell
   // (for a visit that looks for lethal cells only).
   template <bool kSkipClear, typename Visit>
-  bool visitFootprint(const wheelchair_hw::Pose2D& pose, Visit&& visit) const;
+  bool visitFootprint(const wheelchair_hw::Pose2D& pose, Visit&& visit) const {
+    return visitFootprint<kSkipClear>(footprint_cells_, pose, visit);
+  }
+  template <bool kSkipClear, typename Visit>
+  bool visitFootprint(const std::vector<wheelchair_hw::Point2D>& cells, const wheelchair_hw::Pose2D& pose,
+                      Visit&& visit) const;
+  // A footprint (vertices in cells, its radii in cells) touches a lethal cell or leaves the map.
+  bool inCollision(const wheelchair_hw::Pose2D& pose, const std::vector<wheelchair_hw::Point2D>& cells,
+                   double inscribed_cells, double circumscribed_cells) const;
 
   Options options_;
+  wheelchair_hw::Polygon footprint_;  // checked (side slack applied)
   int width_ = 0;
   int height_ = 0;
   double resolution_ = 0.05;
@@ -181,6 +201,9 @@ class Costmap {
   std::vector<wheelchair_hw::Point2D> footprint_cells_;  // footprint vertices in cells
   double inscribed_cells_ = 0.0;
   double circumscribed_cells_ = 0.0;
+  std::vector<wheelchair_hw::Point2D> whole_cells_;  // options().footprint's, for turns
+  double whole_inscribed_cells_ = 0.0;
+  double whole_circumscribed_cells_ = 0.0;
 
   // Scratch for refresh().
   std::vector<uint16_t> dt_column_;  // vertical distance in cells, capped

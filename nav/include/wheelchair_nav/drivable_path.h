@@ -41,10 +41,13 @@ class DrivablePath {
   static double driveTime(const std::vector<wheelchair_hw::Pose2D>& path, std::size_t from,
                           const wheelchair_hw::Pose2D& pose, double speed, double turn_rate);
   // Whether the footprint at `pose` is clear, and keeps `margin` (m) from
-  // every lethal cell (0: only clear).
-  static bool clear(const Costmap& costmap, const wheelchair_hw::Pose2D& pose, double margin = 0.0);
+  // every lethal cell (0: only clear). `whole`: the footprint without the
+  // costmap's side slack.
+  static bool clear(const Costmap& costmap, const wheelchair_hw::Pose2D& pose, double margin = 0.0,
+                    bool whole = false);
   // Whether turning on the spot at (x, y) from `from` to `to` (the shorter
-  // way) keeps the footprint clear, checked every 3 degrees. The pose it
+  // way) keeps the whole footprint clear (no side slack: the corners sweep
+  // out), checked every 3 degrees. The pose it
   // turns from is not checked: the chair stands there (a map error, or a
   // conservative cell test, may show it touching a wall it can turn away from).
   static bool turnFree(const Costmap& costmap, double x, double y, double from, double to, double margin = 0.0);

@@ -323,14 +323,14 @@ Navigator::Output Navigator::step(const Pose2D& pose, double pose_stamp, const V
       recovery_phase_start_ = now;
       recovery_last_yaw_ = pose.theta;
       // Turn the way that is clear.
-      recovery_direction_ = costmap.footprintInCollision({pose.x, pose.y, pose.theta + 0.1}) ? -1.0 : 1.0;
+      recovery_direction_ = DrivablePath::turnFree(costmap, pose.x, pose.y, pose.theta, pose.theta + 0.1) ? 1.0 : -1.0;
       out.command = brake(velocity, dt);
       return out;
     }
     recovery_turned_ += std::fabs(wheelchair_hw::normalizeAngle(pose.theta - recovery_last_yaw_));
     recovery_last_yaw_ = pose.theta;
     const bool turn_blocked =
-        costmap.footprintInCollision({pose.x, pose.y, pose.theta + 0.1 * recovery_direction_});
+        !DrivablePath::turnFree(costmap, pose.x, pose.y, pose.theta, pose.theta + 0.1 * recovery_direction_);
     const double turn_time = 2.0 * options_.recovery_angle / c.max_angular_velocity + 2.0;
     if (recovery_turned_ < options_.recovery_angle && !turn_blocked && now - recovery_phase_start_ < turn_time) {
       const double w = std::min(c.max_angular_velocity, std::fabs(velocity.angular) + c.max_angular_acceleration * dt);
